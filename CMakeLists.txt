@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.20)
+project(polyblend VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POLYBLEND_BUILD_TESTS "Build the test suite" ON)
+option(POLYBLEND_BUILD_EXAMPLES "Build the examples" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+# The library: the exact construction world (CGAL) and the numeric blend
+# world share one target; the default kernels are instantiated once here.
+add_library(polyblend
+  src/Compatible_hierarchy_2.cpp
+  src/verify_hierarchy.cpp
+  src/Hierarchy_topology.cpp
+  src/io/poly.cpp
+  src/io/hierarchy_json.cpp
+  src/io/svg.cpp
+)
+add_library(polyblend::polyblend ALIAS polyblend)
+target_include_directories(polyblend PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(polyblend PRIVATE -Wall -Wextra)
+
+add_executable(polyblend_cli
+  src/cli/main.cpp
+  src/cli/commands.cpp
+)
+set_target_properties(polyblend_cli PROPERTIES OUTPUT_NAME polyblend)
+target_link_libraries(polyblend_cli PRIVATE polyblend CLI11::CLI11)
+target_compile_options(polyblend_cli PRIVATE -Wall -Wextra)
+
+if(POLYBLEND_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POLYBLEND_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

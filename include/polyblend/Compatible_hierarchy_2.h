@@ -1,0 +1,116 @@
+// polyblend: compatible hierarchical representations of n polygons
+// (Johan & Nishita 2003, sections 4 and 5), built with exact predicates.
+#ifndef POLYBLEND_COMPATIBLE_HIERARCHY_2_H
+#define POLYBLEND_COMPATIBLE_HIERARCHY_2_H
+
+#include <polyblend/Compatible_hierarchy_traits_2.h>
+#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/Invalid_input.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace polyblend {
+
+/// Optional settings of the construction.
+struct Compatible_hierarchy_options {
+  /// The size restriction of paper 5.2: before a removal, split the removed
+  /// vertex's incident edges that are longer than the per-shape threshold.
+  bool size_restriction = false;
+  /// d_max, the largest turning-function distance between two input shapes,
+  /// used by the size restriction (N_T = N_alive (1 + d_max)).
+  double d_max = 0.0;
+  /// The most vertices the construction may create (size refinement and
+  /// forced refinement together); 0 means 4 N + 1024 plus the size budget.
+  std::size_t max_created_vertices = 0;
+  /// Called now and then with the number of alive vertices (progress output).
+  std::function<void(std::size_t alive, std::size_t input)> progress;
+};
+
+/// What the construction did, beyond the topology.
+struct Construction_statistics {
+  std::size_t removals = 0;
+  std::size_t size_refinement_vertices = 0;
+  std::size_t forced_refinements = 0;   ///< corners cut (paper Fig. 7)
+  std::size_t forced_refinement_vertices = 0;
+  std::size_t rejected_insertions = 0;  ///< refinement points that failed the exact insertion test
+  bool size_budget_exhausted = false;   ///< size refinement stopped at its budget
+};
+
+/// Compatible hierarchies of n >= 1 simple polygons with the same vertex
+/// count and one-to-one vertex correspondence.
+///
+/// \tparam Traits a model of `CompatibleHierarchyTraits_2`.
+///
+/// Vertices are removed from all shapes at once, smallest angle vector first
+/// (paper 5.1); a removal is allowed only when an exact test shows that every
+/// shape stays simple with its orientation. When no vertex can be removed, a
+/// corner is cut (forced refinement, paper Fig. 7). The construction stops at
+/// the root triangle. Complexity: O(N log N) heap work plus the local exact
+/// tests, each a grid query around one triangle.
+template <class Traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>>
+class Compatible_hierarchy_2 {
+ public:
+  using Traits_type = Traits;
+  using Point_2 = typename Traits::Point_2;
+  using Polygon = std::vector<Point_2>;
+
+  /// Builds the hierarchies of `shapes`. Throws Invalid_input for shapes that
+  /// are not simple polygons of the same vertex count (each may be CW or
+  /// CCW), and Construction_error when the construction exceeds its cap.
+  explicit Compatible_hierarchy_2(std::vector<Polygon> shapes, const Compatible_hierarchy_options& options = {},
+                                  const Traits& traits = Traits());
+
+  /// Wraps a topology with its points (from a file, say) without checking
+  /// them; `verify_hierarchy` checks them.
+  Compatible_hierarchy_2(Hierarchy_topology topology, std::vector<Polygon> points, const Traits& traits = Traits())
+      : traits_(traits), topology_(std::move(topology)), points_(std::move(points)) {}
+
+  const Traits& traits() const { return traits_; }
+  std::size_t shape_count() const { return points_.size(); }
+  const Hierarchy_topology& topology() const { return topology_; }
+  /// All V points of shape s, indexed by vertex id.
+  const Polygon& points(std::size_t s) const { return points_[s]; }
+  const std::vector<Polygon>& all_points() const { return points_; }
+  const Construction_statistics& statistics() const { return statistics_; }
+  int level_count() const { return topology_.level_count(); }
+
+  /// The polygon of shape s at a level (0 = the input, level_count() = root).
+  Polygon polygon(std::size_t s, int level) const {
+    Polygon out;
+    for (Vertex_id v : topology_.polygon_at_level(level)) out.push_back(points_[s][v]);
+    return out;
+  }
+
+ private:
+  Traits traits_;
+  Hierarchy_topology topology_;
+  std::vector<Polygon> points_;
+  Construction_statistics statistics_;
+};
+
+/// Throws Invalid_input unless every shape is a simple polygon with at least
+/// 3 vertices, finite coordinates, no repeated vertex and nonzero area, and
+/// all shapes have the same vertex count.
+template <class Traits>
+void validate_shapes(const std::vector<std::vector<typename Traits::Point_2>>& shapes, const Traits& traits);
+
+using Epick_hierarchy_traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>;
+using Epeck_hierarchy_traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_exact_constructions_kernel>;
+
+extern template class Compatible_hierarchy_2<Epick_hierarchy_traits>;
+extern template class Compatible_hierarchy_2<Epeck_hierarchy_traits>;
+extern template void validate_shapes<Epick_hierarchy_traits>(
+    const std::vector<std::vector<Epick_hierarchy_traits::Point_2>>&, const Epick_hierarchy_traits&);
+extern template void validate_shapes<Epeck_hierarchy_traits>(
+    const std::vector<std::vector<Epeck_hierarchy_traits::Point_2>>&, const Epeck_hierarchy_traits&);
+
+}  // namespace polyblend
+
+#include <polyblend/internal/Compatible_hierarchy_2_impl.h>
+
+#endif

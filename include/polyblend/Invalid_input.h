@@ -1,0 +1,54 @@
+// polyblend: typed errors.
+#ifndef POLYBLEND_INVALID_INPUT_H
+#define POLYBLEND_INVALID_INPUT_H
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace polyblend {
+
+/// Input that polyblend refuses: a shape that is not a simple polygon, shapes
+/// that do not correspond, a malformed file. `shape()` and `vertex()` locate
+/// the problem (`npos` when it concerns no single shape or vertex) and
+/// `reason()` says what is wrong; `what()` is the full one-line message.
+class Invalid_input : public std::invalid_argument {
+ public:
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+  Invalid_input(std::size_t shape, std::size_t vertex, const std::string& reason)
+      : std::invalid_argument(compose(shape, vertex, reason)), shape_(shape), vertex_(vertex), reason_(reason) {}
+
+  std::size_t shape() const noexcept { return shape_; }
+  std::size_t vertex() const noexcept { return vertex_; }
+  const std::string& reason() const noexcept { return reason_; }
+
+ private:
+  static std::string compose(std::size_t shape, std::size_t vertex, const std::string& reason) {
+    std::string where;
+    if (shape != npos) where += "shape " + std::to_string(shape);
+    if (vertex != npos) where += (where.empty() ? "" : ", ") + std::string("vertex ") + std::to_string(vertex);
+    return where.empty() ? reason : where + ": " + reason;
+  }
+  std::size_t shape_;
+  std::size_t vertex_;
+  std::string reason_;
+};
+
+/// A construction that cannot finish within its limits (the cap on created
+/// vertices, or no removable vertex and no corner that can be cut).
+class Construction_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A file that cannot be read: the message names the file and, where it
+/// applies, the line or the JSON field.
+class File_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace polyblend
+
+#endif

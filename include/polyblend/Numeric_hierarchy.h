@@ -1,0 +1,105 @@
+// polyblend: a compatible hierarchy in doubles, laid out for the blend.
+//
+// The numeric world starts here: the topology of a compatible hierarchy, a
+// double copy of every shape's points, and the per-triangle, per-shape data
+// the blend reads (doc/blending.md). No CGAL.
+#ifndef POLYBLEND_NUMERIC_HIERARCHY_H
+#define POLYBLEND_NUMERIC_HIERARCHY_H
+
+#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/Point_2d.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace polyblend {
+
+class Blender;
+
+/// The topology of a compatible hierarchy, the points of its n >= 1 shapes in
+/// doubles, and for every triangle and shape: base length b, legs p (u to v)
+/// and q (w to v), the side of the apex and the relative angle of the base.
+///
+/// Triangles are stored flat in reconstruction order, the root first and then
+/// the levels from the top down to level 1 (within a level, latest removal
+/// first), with the per-shape data of one triangle next to each other in
+/// structure-of-arrays columns, so that a frame of the blend streams through
+/// the arrays. Accessors take topology triangle indices; `slot` and
+/// `reconstruction_order` translate.
+class Numeric_hierarchy {
+ public:
+  /// `points[s]` holds the points of shape s indexed by vertex id, one for
+  /// every vertex of the topology (inserted ones included). Throws
+  /// Invalid_input when there is no shape, a shape has the wrong number of
+  /// points, a coordinate is not finite, or the topology is inconsistent (no
+  /// triangle, a vertex id out of range, a parent that is not at a higher level).
+  Numeric_hierarchy(Hierarchy_topology topology, std::vector<Polygon_2d> points);
+
+  /// The number of shapes n.
+  std::size_t shape_count() const noexcept { return points_.size(); }
+  /// The number of input vertices N (the size of a blended polygon).
+  std::size_t input_vertex_count() const noexcept { return topology_.input_vertex_count(); }
+  /// The number of triangles, the root included.
+  std::size_t triangle_count() const noexcept { return order_.size(); }
+  /// The level of the root.
+  int level_count() const noexcept { return topology_.level_count(); }
+  /// The topology the hierarchy was made from.
+  const Hierarchy_topology& topology() const noexcept { return topology_; }
+  /// The points of shape `s`, indexed by vertex id.
+  const Polygon_2d& points(std::size_t s) const { return points_[s]; }
+
+  /// Topology triangle indices in reconstruction order.
+  const std::vector<std::size_t>& reconstruction_order() const noexcept { return order_; }
+  /// The position of topology triangle `t` in reconstruction order.
+  std::size_t slot(std::size_t t) const { return slot_[t]; }
+
+  /// Length of the base edge u -> w of triangle `t` in shape `s`.
+  double base_length(std::size_t t, std::size_t s) const;
+  /// Length of the leg from u to the detail vertex v.
+  double leg_p(std::size_t t, std::size_t s) const;
+  /// Length of the leg from w to the detail vertex v.
+  double leg_q(std::size_t t, std::size_t s) const;
+  /// Whether the detail vertex lies left of u -> w (collinear counts as left).
+  bool apex_left(std::size_t t, std::size_t s) const { return apex_left_[cell(t, s)] != 0; }
+  /// The angle of the base edge minus that of the parent's base edge (root:
+  /// minus the x axis), wrapped to (-pi, pi].
+  double relative_angle(std::size_t t, std::size_t s) const { return angle_[cell(t, s)]; }
+  /// The midpoint of the root's base edge in shape `s`.
+  const Point_2d& root_base_midpoint(std::size_t s) const { return root_midpoint_[s]; }
+
+ private:
+  friend class Blender;
+
+  std::size_t cell(std::size_t t, std::size_t s) const { return slot_[t] * shape_count() + s; }
+  void check_points() const;
+  void check_topology() const;
+  void lay_out_slots();
+  void measure_triangles();
+
+  Hierarchy_topology topology_;
+  std::vector<Polygon_2d> points_;
+
+  // Per slot.
+  std::vector<std::size_t> order_;  // slot -> topology triangle
+  std::vector<std::size_t> slot_;   // topology triangle -> slot
+  std::vector<Vertex_id> detail_;
+  std::vector<Vertex_id> base_start_;
+  std::vector<Vertex_id> base_end_;
+  std::vector<std::size_t> parent_slot_;  // the root's is its own slot, 0
+  // Slots of level L are [level_first_slot_[L], level_first_slot_[L - 1]).
+  std::vector<std::size_t> level_first_slot_;
+
+  // Per slot and shape, at slot * n + s: the triangle's excesses
+  // (internal/blend_triangle.h), side and relative angle.
+  std::vector<double> at_apex_;
+  std::vector<double> at_start_;
+  std::vector<double> at_end_;
+  std::vector<double> angle_;
+  std::vector<unsigned char> apex_left_;
+
+  std::vector<Point_2d> root_midpoint_;
+};
+
+}  // namespace polyblend
+
+#endif

@@ -1,0 +1,395 @@
+// polyblend internal: the construction of compatible hierarchies.
+//
+// One alive ring shared by all shapes; a heap of candidates ordered by angle
+// vector with lazy deletion (an entry is current while its version is); a
+// vertex found blocked is parked under its blocker and comes back when the
+// blocker goes or its own neighbours change, since until then the same
+// blocker still lies in the same triangle.
+#ifndef POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
+#define POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
+
+#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/internal/Exact_state.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace polyblend {
+namespace internal {
+
+template <class Traits>
+class Hierarchy_builder {
+ public:
+  using Point_2 = typename Traits::Point_2;
+
+  Hierarchy_builder(std::vector<std::vector<Point_2>> shapes, const Compatible_hierarchy_options& options,
+                    const Traits& traits)
+      : n_(shapes.size()),
+        input_count_(shapes.front().size()),
+        state_(std::move(shapes), traits),
+        options_(options),
+        area_(n_, 0.0),
+        folded_angle_sum_(n_, 0.0),
+        threshold_(n_, 0.0) {
+    for (std::size_t s = 0; s < n_; ++s) {
+      shape_orientation_.push_back(signed_area(state_.points(s)) > 0 ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE);
+      area_[s] = std::abs(signed_area(state_.points(s)));
+    }
+    const double size_budget = options_.size_restriction ? input_count_ * (1.0 + std::max(0.0, options_.d_max)) : 0.0;
+    size_budget_ = static_cast<std::size_t>(std::min(size_budget, 1e12));
+    cap_ = options_.max_created_vertices ? options_.max_created_vertices : 4 * input_count_ + 1024 + size_budget_;
+  }
+
+  void run() {
+    grow_to(state_.ring().capacity());
+    for (Vertex_id v = 0; v < input_count_; ++v) refresh(v);
+    std::size_t steps = 0;
+    while (state_.ring().size() > 3) {
+      step();
+      if (options_.progress && (++steps & 1023) == 0) options_.progress(state_.ring().size(), input_count_);
+    }
+    if (options_.progress) options_.progress(state_.ring().size(), input_count_);
+  }
+
+  std::vector<Hierarchy_event> take_events() { return std::move(events_); }
+  std::vector<std::vector<Point_2>> take_points() { return state_.take_points(); }
+  const Construction_statistics& statistics() const { return statistics_; }
+
+ private:
+  struct Entry {
+    Vertex_id v;
+    std::uint32_t version;
+    std::vector<double> key;
+  };
+  // The heap's top is the smallest key; ties go to the smallest id.
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const {
+      if (a.key != b.key) return b.key < a.key;
+      return b.v < a.v;
+    }
+  };
+
+  static double signed_area(const std::vector<Point_2>& pts) {
+    double twice = 0;
+    for (std::size_t i = 0, n = pts.size(); i < n; ++i) twice += cross(pts[i], pts[(i + 1) % n]);
+    return twice / 2;
+  }
+  static double cross(const Point_2& p, const Point_2& q) {
+    return CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(p.y()) * CGAL::to_double(q.x());
+  }
+  static double triangle_area(const Point_2& a, const Point_2& b, const Point_2& c) {
+    return (cross(a, b) + cross(b, c) + cross(c, a)) / 2;
+  }
+  double orientation_sign(std::size_t s) const { return shape_orientation_[s] == CGAL::COUNTERCLOCKWISE ? 1.0 : -1.0; }
+
+  // ----- angle vectors -------------------------------------------------
+
+  // The interior angle of v in shape s, on the side of the shape's interior.
+  // The exact orientation decides convex, reflex or exactly pi; the double
+  // value only orders vertices within those classes.
+  double interior_angle(std::size_t s, Vertex_id v) const {
+    const Alive_ring& ring = state_.ring();
+    const Point_2 &pu = state_.point(s, ring.prev(v)), &pv = state_.point(s, v), &pw = state_.point(s, ring.next(v));
+    const CGAL::Orientation o = state_.orientation(pu, pv, pw);
+    if (o == CGAL::COLLINEAR) return CGAL_PI;
+    const double vx = CGAL::to_double(pv.x()), vy = CGAL::to_double(pv.y());
+    const double ax = CGAL::to_double(pw.x()) - vx, ay = CGAL::to_double(pw.y()) - vy;
+    const double bx = CGAL::to_double(pu.x()) - vx, by = CGAL::to_double(pu.y()) - vy;
+    double theta = std::atan2(orientation_sign(s) * (ax * by - ay * bx), ax * bx + ay * by);
+    if (theta < 0) theta += 2 * CGAL_PI;
+    const bool convex = (o == shape_orientation_[s]);
+    return convex ? std::min(theta, std::nextafter(CGAL_PI, 0.0)) : std::max(theta, std::nextafter(CGAL_PI, 4.0));
+  }
+  static double folded(double theta) { return std::min(theta, 2 * CGAL_PI - theta); }
+
+  void grow_to(std::size_t capacity) {
+    angles_.resize(capacity * n_, 0.0);
+    version_.resize(capacity, 0);
+    blocked_by_.resize(capacity);
+    touched_at_.resize(capacity, 0);
+  }
+
+  // Recomputes v's angles (after its neighbours changed) and queues it.
+  void refresh(Vertex_id v) {
+    for (std::size_t s = 0; s < n_; ++s) {
+      double& theta = angles_[v * n_ + s];
+      const double updated = interior_angle(s, v);
+      folded_angle_sum_[s] += folded(updated) - folded(theta);
+      theta = updated;
+    }
+    queue(v);
+  }
+
+  void forget_angles(Vertex_id v) {
+    for (std::size_t s = 0; s < n_; ++s) {
+      folded_angle_sum_[s] -= folded(angles_[v * n_ + s]);
+      angles_[v * n_ + s] = 0.0;
+    }
+    ++version_[v];
+  }
+
+  // Angles below pi ascending, then those at or above pi descending (paper Eq. 1).
+  std::vector<double> angle_vector(Vertex_id v) const {
+    std::vector<double> key(angles_.begin() + v * n_, angles_.begin() + (v + 1) * n_);
+    const auto mid = std::partition(key.begin(), key.end(), [](double a) { return a < CGAL_PI; });
+    std::sort(key.begin(), mid);
+    std::sort(mid, key.end(), [](double a, double b) { return a > b; });
+    return key;
+  }
+
+  void queue(Vertex_id v) { heap_.push(Entry{v, ++version_[v], angle_vector(v)}); }
+
+  bool top_is_current() {
+    while (!heap_.empty()) {
+      const Entry& e = heap_.top();
+      if (state_.ring().contains(e.v) && e.version == version_[e.v]) return true;
+      heap_.pop();
+    }
+    return false;
+  }
+
+  // ----- events ----------------------------------------------------------
+
+  void remove(Vertex_id v) {
+    const Alive_ring& ring = state_.ring();
+    const Vertex_id u = ring.prev(v), w = ring.next(v);
+    for (std::size_t s = 0; s < n_; ++s)
+      area_[s] -= orientation_sign(s) * triangle_area(state_.point(s, u), state_.point(s, v), state_.point(s, w));
+    forget_angles(v);
+    events_.push_back(Hierarchy_event::removal(v, level_));
+    state_.erase(v);
+    ++statistics_.removals;
+    touched_at_[u] = touched_at_[w] = level_;
+    refresh(u);
+    refresh(w);
+    std::vector<Vertex_id> released;
+    released.swap(blocked_by_[v]);
+    for (Vertex_id x : released)
+      if (state_.ring().contains(x)) queue(x);
+  }
+
+  std::size_t created() const { return state_.ring().capacity() - input_count_; }
+
+  Vertex_id insert(Vertex_id a, const std::vector<Point_2>& points) {
+    if (created() >= cap_)
+      throw Construction_error("the construction needs more than its cap of " + std::to_string(cap_) +
+                               " created vertices (max_created_vertices)");
+    const Vertex_id b = state_.ring().next(a);
+    const Vertex_id m = state_.insert(a, points);
+    grow_to(state_.ring().capacity());
+    for (std::size_t s = 0; s < n_; ++s)
+      area_[s] += orientation_sign(s) * triangle_area(state_.point(s, a), points[s], state_.point(s, b));
+    events_.push_back(Hierarchy_event::insertion(m, a, b, level_));
+    refresh(m);
+    refresh(a);
+    refresh(b);
+    return m;
+  }
+
+  // The points at parameter t from `from` towards `to` in every shape.
+  std::vector<Point_2> points_towards(Vertex_id from, Vertex_id to, double t) const {
+    std::vector<Point_2> out;
+    for (std::size_t s = 0; s < n_; ++s)
+      out.push_back(state_.traits().construct_barycenter_2_object()(state_.point(s, to), t, state_.point(s, from)));
+    return out;
+  }
+
+  bool insertion_valid_everywhere(Vertex_id a, const std::vector<Point_2>& points) {
+    for (std::size_t s = 0; s < n_; ++s)
+      if (!state_.insertion_valid(s, a, points[s])) return false;
+    return true;
+  }
+
+  // ----- one step ----------------------------------------------------------
+
+  void step() {
+    if (options_.size_restriction) update_thresholds();
+    std::optional<Entry> chosen = pop_removable();
+    if (chosen)
+      remove(chosen->v);
+    else
+      cut_corner();
+    if (chosen) remove_equal_angle_vectors(chosen->key);
+    ++level_;
+  }
+
+  // Pops candidates until one can be removed (after refining its edges for
+  // size when asked); blocked ones are parked under their blocker.
+  std::optional<Entry> pop_removable() {
+    while (top_is_current()) {
+      Entry e = heap_.top();
+      heap_.pop();
+      if (options_.size_restriction) refine_for_size(e.v);
+      const auto blocker = state_.removal_blocker(e.v).second;
+      if (blocker == no_vertex) return e;
+      blocked_by_[blocker].push_back(e.v);
+    }
+    return std::nullopt;
+  }
+
+  // Vertices whose angle vector equals the removed one's (in practice
+  // refinement vertices at pi) share its level when they are removable and
+  // not adjacent to a vertex removed in this step (paper Fig. 4b).
+  void remove_equal_angle_vectors(const std::vector<double>& key) {
+    std::vector<Entry> deferred;
+    while (top_is_current() && heap_.top().key == key) {
+      Entry e = heap_.top();
+      heap_.pop();
+      const Vertex_id v = e.v;
+      const bool adjacent = touched_at_[v] == level_;
+      if (adjacent || (options_.size_restriction && needs_split(v))) {
+        deferred.push_back(std::move(e));
+        continue;
+      }
+      const auto blocker = state_.removal_blocker(v).second;
+      if (blocker != no_vertex) {
+        blocked_by_[blocker].push_back(v);
+        continue;
+      }
+      remove(v);
+    }
+    for (Entry& e : deferred) heap_.push(std::move(e));
+  }
+
+  // ----- size restriction (paper 5.2) -------------------------------------
+
+  void update_thresholds() {
+    const double alive = static_cast<double>(state_.ring().size());
+    for (std::size_t s = 0; s < n_; ++s) {
+      const double triangle_area_target = area_[s] / (alive * (1.0 + options_.d_max));
+      const double mean_angle = folded_angle_sum_[s] / alive;
+      const double sine = std::sin(mean_angle);
+      if (!(sine > 0) || !(triangle_area_target > 0)) continue;
+      threshold_[s] = std::max(threshold_[s], std::sqrt(2 * triangle_area_target / sine));
+    }
+  }
+
+  bool too_long(Vertex_id a) const {
+    const Vertex_id b = state_.ring().next(a);
+    for (std::size_t s = 0; s < n_; ++s) {
+      const Point_2 &p = state_.point(s, a), &q = state_.point(s, b);
+      const double dx = CGAL::to_double(q.x()) - CGAL::to_double(p.x());
+      const double dy = CGAL::to_double(q.y()) - CGAL::to_double(p.y());
+      if (threshold_[s] > 0 && dx * dx + dy * dy > threshold_[s] * threshold_[s]) return true;
+    }
+    return false;
+  }
+  bool needs_split(Vertex_id v) const { return too_long(state_.ring().prev(v)) || too_long(v); }
+
+  bool size_budget_left() {
+    if (statistics_.size_refinement_vertices < size_budget_ && created() < cap_) return true;
+    statistics_.size_budget_exhausted = true;
+    return false;
+  }
+
+  // Splits v's incident edges at their midpoints until neither is longer than
+  // its threshold in any shape; a midpoint that fails the exact insertion
+  // test is not used, and that edge is left as it is.
+  void refine_for_size(Vertex_id v) {
+    bool split_before = true, split_after = true;
+    while ((split_before || split_after) && size_budget_left()) {
+      const Vertex_id before = state_.ring().prev(v);
+      if (split_before && too_long(before))
+        split_before = split_midpoint(before);
+      else if (split_after && too_long(v))
+        split_after = split_midpoint(v);
+      else
+        break;
+    }
+  }
+
+  bool split_midpoint(Vertex_id a) {
+    const std::vector<Point_2> mid = points_towards(a, state_.ring().next(a), 0.5);
+    if (!insertion_valid_everywhere(a, mid)) {
+      ++statistics_.rejected_insertions;
+      return false;
+    }
+    insert(a, mid);
+    ++statistics_.size_refinement_vertices;
+    return true;
+  }
+
+  // ----- forced refinement (paper Fig. 7) -------------------------------------
+
+  static constexpr int max_halvings = 60;
+
+  // Whether v's corner can be cut at t = 2^-k: the points a on (u, v) and b
+  // on (v, w) pass the insertion tests and v is then removable, in every shape.
+  bool corner_can_be_cut(Vertex_id v, int k) {
+    const double t = std::ldexp(1.0, -k);
+    const Vertex_id u = state_.ring().prev(v), w = state_.ring().next(v);
+    const std::vector<Point_2> a = points_towards(v, u, t), b = points_towards(v, w, t);
+    if (!insertion_valid_everywhere(u, a)) return false;
+    state_.insert(u, a);
+    bool ok = insertion_valid_everywhere(v, b);
+    if (ok) {
+      state_.insert(v, b);
+      ok = state_.removal_blocker(v).second == no_vertex;
+      state_.undo_insert();
+    }
+    state_.undo_insert();
+    return ok;
+  }
+
+  // Cuts the corner that can be cut farthest from its vertex (ties: the
+  // smallest angle vector, then the smallest id), then removes that vertex.
+  void cut_corner() {
+    Vertex_id best = no_vertex;
+    int best_k = max_halvings + 1;
+    std::vector<double> best_key;
+    for (Vertex_id v : state_.ring().sequence()) {
+      const std::vector<double> key = angle_vector(v);
+      for (int k = 1; k <= std::min(best_k, max_halvings); ++k) {
+        if (k == best_k && !(key < best_key)) break;
+        if (corner_can_be_cut(v, k)) {
+          best = v;
+          best_k = k;
+          best_key = key;
+          break;
+        }
+      }
+    }
+    if (best == no_vertex)
+      throw Construction_error("no vertex can be removed and no corner can be cut (" +
+                               std::to_string(state_.ring().size()) + " vertices alive)");
+    const double t = std::ldexp(1.0, -best_k);
+    const Vertex_id u = state_.ring().prev(best), w = state_.ring().next(best);
+    const std::vector<Point_2> a = points_towards(best, u, t), b = points_towards(best, w, t);
+    insert(u, a);
+    insert(best, b);
+    remove(best);
+    ++statistics_.forced_refinements;
+    statistics_.forced_refinement_vertices += 2;
+  }
+
+  std::size_t n_;
+  std::size_t input_count_;
+  Exact_state<Traits> state_;
+  Compatible_hierarchy_options options_;
+  std::vector<CGAL::Orientation> shape_orientation_;
+  std::vector<double> angles_;  // interior angle of vertex v in shape s at [v * n + s]
+  std::vector<std::uint32_t> version_;
+  std::vector<std::vector<Vertex_id>> blocked_by_;
+  std::vector<int> touched_at_;  // the level at which a neighbour of v was last removed
+  std::priority_queue<Entry, std::vector<Entry>, Later> heap_;
+  std::vector<Hierarchy_event> events_;
+  int level_ = 1;
+  std::vector<double> area_;              // |area| of the alive polygon, per shape
+  std::vector<double> folded_angle_sum_;  // sum of min(theta, 2 pi - theta), per shape
+  std::vector<double> threshold_;         // l_s, never decreasing
+  std::size_t size_budget_ = 0;
+  std::size_t cap_ = 0;
+  Construction_statistics statistics_;
+};
+
+}  // namespace internal
+}  // namespace polyblend
+
+#endif

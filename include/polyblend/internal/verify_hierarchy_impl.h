@@ -1,0 +1,195 @@
+// polyblend internal: definitions of verify_hierarchy's templates.
+#ifndef POLYBLEND_INTERNAL_VERIFY_HIERARCHY_IMPL_H
+#define POLYBLEND_INTERNAL_VERIFY_HIERARCHY_IMPL_H
+
+#include <polyblend/internal/Exact_state.h>
+#include <polyblend/verify_hierarchy.h>
+
+#include <CGAL/Polygon_2.h>
+
+#include <string>
+
+namespace polyblend {
+namespace internal {
+
+template <class Traits>
+class Hierarchy_verifier {
+ public:
+  using Point_2 = typename Traits::Point_2;
+  using Points = std::vector<std::vector<Point_2>>;
+
+  Hierarchy_verifier(const Hierarchy_topology& topology, const Points& points, const Verification_options& options,
+                     const Traits& traits)
+      : topology_(topology), points_(points), options_(options), traits_(traits) {}
+
+  Verification_result run() {
+    result_.level_count = topology_.level_count();
+    check_sizes() && check_input() && check_topology() && replay_events() && second_opinion();
+    return result_;
+  }
+
+ private:
+  using Result = Verification_result;
+
+  bool fail(std::string reason, std::size_t shape = Result::npos, std::size_t event = Result::npos,
+            std::size_t vertex = Result::npos, std::size_t triangle = Result::npos) {
+    result_.valid = false;
+    result_.reason = std::move(reason);
+    result_.shape = shape;
+    result_.event = event;
+    result_.vertex = vertex;
+    result_.triangle = triangle;
+    return false;
+  }
+
+  bool check_sizes() {
+    const std::size_t n = topology_.input_vertex_count(), v = topology_.vertex_count();
+    if (points_.empty()) return fail("the hierarchy has no shapes");
+    if (n < 3) return fail("the input has " + std::to_string(n) + " vertices; a polygon needs at least 3");
+    if (v < n) return fail("vertex_count " + std::to_string(v) + " is below the input vertex count " + std::to_string(n));
+    for (std::size_t s = 0; s < points_.size(); ++s)
+      if (points_[s].size() != v)
+        return fail("has " + std::to_string(points_[s].size()) + " points, not vertex_count " + std::to_string(v), s);
+    return true;
+  }
+
+  std::vector<Point_2> input_polygon(std::size_t s) const {
+    return std::vector<Point_2>(points_[s].begin(), points_[s].begin() + topology_.input_vertex_count());
+  }
+
+  bool check_input() {
+    for (std::size_t s = 0; s < points_.size(); ++s) {
+      try {
+        validate_polygon(s, input_polygon(s), traits_);
+      } catch (const Invalid_input& e) {
+        return fail("level 0 is invalid: the input " + e.reason(), s, Result::npos, e.vertex());
+      }
+      const std::vector<Point_2> input = input_polygon(s);
+      orientations_.push_back(CGAL::orientation_2(input.begin(), input.end(), traits_.kernel()));
+    }
+    return true;
+  }
+
+  bool check_topology() {
+    Hierarchy_topology derived;
+    try {
+      derived = derive_topology(topology_.input_vertex_count(), topology_.events());
+    } catch (const Topology_error& e) {
+      return fail(e.reason(), Result::npos, e.event());
+    }
+    if (derived.vertex_count() != topology_.vertex_count())
+      return fail("vertex_count is " + std::to_string(topology_.vertex_count()) + " but the events create " +
+                  std::to_string(derived.vertex_count()) + " vertices");
+    const auto &mine = topology_.triangles(), &rules = derived.triangles();
+    if (mine.size() != rules.size())
+      return fail("there are " + std::to_string(mine.size()) + " triangles; the events give " +
+                  std::to_string(rules.size()) + " (one per removal, then the root)");
+    for (std::size_t t = 0; t < mine.size(); ++t)
+      if (!(mine[t] == rules[t])) return fail(triangle_mismatch(mine[t], rules[t]), Result::npos, Result::npos, mine[t].detail, t);
+    return true;
+  }
+
+  static std::string triangle_mismatch(const Hierarchy_triangle& mine, const Hierarchy_triangle& rule) {
+    auto parent = [](std::size_t p) { return p == Hierarchy_triangle::no_parent ? std::string("none") : std::to_string(p); };
+    if (mine.detail != rule.detail)
+      return "the detail vertex is " + std::to_string(mine.detail) + "; the events give " + std::to_string(rule.detail);
+    if (mine.base != rule.base)
+      return "the base is (" + std::to_string(mine.base[0]) + ", " + std::to_string(mine.base[1]) + "); the events give (" +
+             std::to_string(rule.base[0]) + ", " + std::to_string(rule.base[1]) + ")";
+    if (mine.level != rule.level)
+      return "the level is " + std::to_string(mine.level) + "; the events give " + std::to_string(rule.level);
+    return "the parent is " + parent(mine.parent) + "; the rules give " + parent(rule.parent);
+  }
+
+  bool replay_events() {
+    Points input;
+    for (std::size_t s = 0; s < points_.size(); ++s) input.push_back(input_polygon(s));
+    Exact_state<Traits> state(std::move(input), traits_);
+    const auto& events = topology_.events();
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const Hierarchy_event& e = events[i];
+      if (e.kind == Hierarchy_event::Kind::insert) {
+        std::vector<Point_2> at;
+        for (std::size_t s = 0; s < points_.size(); ++s) {
+          at.push_back(points_[s][e.vertex]);
+          if (!state.insertion_valid(s, e.after, at.back()))
+            return fail("inserting vertex " + std::to_string(e.vertex) + " between " + std::to_string(e.after) + " and " +
+                            std::to_string(e.before) + " makes the polygon non-simple",
+                        s, i, e.vertex);
+        }
+        state.insert(e.after, at);
+      } else {
+        const Vertex_id u = state.ring().prev(e.vertex), w = state.ring().next(e.vertex);
+        const auto [s, blocker] = state.removal_blocker(e.vertex);
+        if (blocker != no_vertex)
+          return fail("removing vertex " + std::to_string(e.vertex) + " breaks simplicity or orientation: vertex " +
+                          std::to_string(blocker) + " lies in the closed triangle (" + std::to_string(u) + ", " +
+                          std::to_string(e.vertex) + ", " + std::to_string(w) + ")",
+                      s, i, e.vertex);
+        state.erase(e.vertex);
+      }
+    }
+    return true;
+  }
+
+  // Every level's polygon by CGAL's own test, as far as the budget allows.
+  bool second_opinion() {
+    const auto& events = topology_.events();
+    const int levels = topology_.level_count();
+    std::vector<std::size_t> size_at(levels + 1, 0);
+    {
+      std::size_t alive = topology_.input_vertex_count(), k = 0;
+      for (int level = 0; level <= levels; ++level) {
+        for (; k < events.size() && events[k].level <= level; ++k)
+          alive += events[k].kind == Hierarchy_event::Kind::insert ? 1 : std::size_t(-1);
+        size_at[level] = alive;
+      }
+    }
+    std::size_t total = 0;
+    for (std::size_t s : size_at) total += s * points_.size();
+    const std::size_t stride = total <= options_.second_opinion_budget ? 1 : total / std::max<std::size_t>(options_.second_opinion_budget, 1) + 1;
+
+    Alive_ring ring(topology_.input_vertex_count());
+    std::size_t k = 0;
+    for (int level = 0; level <= levels; ++level) {
+      for (; k < events.size() && events[k].level <= level; ++k) {
+        if (events[k].kind == Hierarchy_event::Kind::insert)
+          ring.insert_after(events[k].after);
+        else
+          ring.erase(events[k].vertex);
+      }
+      if (level % stride != 0 && level != levels) continue;
+      ++result_.levels_checked_independently;
+      const std::vector<Vertex_id> ids = ring.sequence();
+      for (std::size_t s = 0; s < points_.size(); ++s) {
+        CGAL::Polygon_2<typename Traits::Kernel> polygon;
+        for (Vertex_id v : ids) polygon.push_back(points_[s][v]);
+        if (!polygon.is_simple())
+          return fail("CGAL::Polygon_2::is_simple rejects the polygon of level " + std::to_string(level), s);
+        if (polygon.orientation() != orientations_[s])
+          return fail("the polygon of level " + std::to_string(level) + " has lost its orientation", s);
+      }
+    }
+    return true;
+  }
+
+  const Hierarchy_topology& topology_;
+  const Points& points_;
+  Verification_options options_;
+  Traits traits_;
+  std::vector<CGAL::Orientation> orientations_;
+  Verification_result result_;
+};
+
+}  // namespace internal
+
+template <class Traits>
+Verification_result verify_hierarchy(const Hierarchy_topology& topology,
+                                     const std::vector<std::vector<typename Traits::Point_2>>& points,
+                                     const Verification_options& options, const Traits& traits) {
+  return internal::Hierarchy_verifier<Traits>(topology, points, options, traits).run();
+}
+
+}  // namespace polyblend
+
+#endif

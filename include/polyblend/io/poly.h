@@ -1,0 +1,33 @@
+// polyblend: the .poly file format (N, then N lines "x y"; no closing duplicate).
+#ifndef POLYBLEND_IO_POLY_H
+#define POLYBLEND_IO_POLY_H
+
+#include <polyblend/Invalid_input.h>
+#include <polyblend/Point_2d.h>
+
+#include <iosfwd>
+#include <string>
+
+namespace polyblend {
+
+/// Reads a .poly file. Throws File_error naming the file, the line and what
+/// was expected: a missing or negative count, a count larger than the data,
+/// non-numeric or non-finite coordinates, trailing data.
+Polygon_2d read_poly(const std::string& path);
+
+/// Reads .poly text from a stream; `source` names it in error messages.
+Polygon_2d read_poly(std::istream& in, const std::string& source);
+
+/// Writes a polygon as .poly text; coordinates use the shortest decimal form
+/// that reads back to the same double.
+void write_poly(std::ostream& out, const Polygon_2d& polygon);
+
+/// Writes a .poly file; throws File_error when it cannot be written.
+void write_poly(const std::string& path, const Polygon_2d& polygon);
+
+/// The shortest decimal text that reads back to exactly `value`.
+std::string format_double(double value);
+
+}  // namespace polyblend
+
+#endif

@@ -1,0 +1,52 @@
+// polyblend: SVG pictures (kernel-free).
+#ifndef POLYBLEND_IO_SVG_H
+#define POLYBLEND_IO_SVG_H
+
+#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/Point_2d.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace polyblend {
+
+/// A grid of square panels, each showing shapes fitted into it (y up).
+class Svg_canvas {
+ public:
+  Svg_canvas(int columns, int rows, double panel_size = 220.0);
+
+  /// Sets the world box that panel (column, row) shows; call before drawing in it.
+  void fit(int column, int row, const std::vector<Polygon_2d>& contents);
+  /// Draws a closed polygon in a panel with the given SVG presentation attributes.
+  void polygon(int column, int row, const Polygon_2d& polygon, const std::string& attributes);
+  /// Writes a caption under a panel.
+  void caption(int column, int row, const std::string& text);
+  /// The SVG document.
+  std::string str() const;
+  /// Writes the document; throws File_error when it cannot.
+  void save(const std::string& path) const;
+
+ private:
+  struct Frame {
+    double x0 = 0, y0 = 0, scale = 1;
+  };
+  Frame& frame(int column, int row) { return frames_[static_cast<std::size_t>(row) * columns_ + column]; }
+  int columns_, rows_;
+  double panel_;
+  std::vector<Frame> frames_;
+  std::ostringstream body_;
+};
+
+/// A colour for level `level` of `levels` (fine levels light, coarse dark), as "#rrggbb".
+std::string level_colour(int level, int levels);
+
+/// The picture of a hierarchy like the paper's Fig. 3 and 6: one row per
+/// shape, the triangles coloured by level, then the polygons of a few levels.
+/// `points[s]` holds the vertex_count() points of shape s.
+void write_levels_svg(const std::string& path, const Hierarchy_topology& topology,
+                      const std::vector<Polygon_2d>& points);
+
+}  // namespace polyblend
+
+#endif

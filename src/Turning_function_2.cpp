@@ -1,0 +1,381 @@
+#include <polyblend/Turning_function_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace polyblend {
+
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double two_pi = 2.0 * pi;
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr std::size_t no_shape = Invalid_input::npos;
+
+// ---------------------------------------------------------------------------
+// Turning functions
+
+Point_2d difference(const Point_2d& to, const Point_2d& from) { return {to.x - from.x, to.y - from.y}; }
+
+double cross(const Point_2d& u, const Point_2d& v) { return u.x * v.y - u.y * v.x; }
+
+double dot(const Point_2d& u, const Point_2d& v) { return u.x * v.x + u.y * v.y; }
+
+// The edge vectors in input order (edge v goes from vertex v to vertex v+1),
+// refusing what has no turning function.
+std::vector<Point_2d> checked_edges(const Polygon_2d& polygon, std::size_t shape) {
+  const std::size_t n = polygon.size();
+  if (n < 3)
+    throw Invalid_input(shape, Invalid_input::npos,
+                        "a polygon needs at least 3 vertices, this one has " + std::to_string(n));
+  for (std::size_t v = 0; v < n; ++v)
+    if (!std::isfinite(polygon[v].x) || !std::isfinite(polygon[v].y))
+      throw Invalid_input(shape, v, "non-finite coordinate");
+  std::vector<Point_2d> edges(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    edges[v] = difference(polygon[(v + 1) % n], polygon[v]);
+    if (!std::isfinite(edges[v].x) || !std::isfinite(edges[v].y))
+      throw Invalid_input(shape, v, "the edge to the next vertex overflows (coordinates too large)");
+    if (edges[v].x == 0.0 && edges[v].y == 0.0)
+      throw Invalid_input(shape, v, "zero-length edge: the next vertex is the same point");
+  }
+  return edges;
+}
+
+// Twice the signed area; throws when rounding could have decided its sign.
+double checked_twice_area(const Polygon_2d& polygon, std::size_t shape) {
+  const std::size_t n = polygon.size();
+  double sum = 0.0;
+  double magnitude = 0.0;
+  for (std::size_t v = 1; v + 1 < n; ++v) {
+    const Point_2d p = difference(polygon[v], polygon[0]);
+    const Point_2d q = difference(polygon[v + 1], polygon[0]);
+    sum += cross(p, q);
+    magnitude += std::abs(p.x * q.y) + std::abs(p.y * q.x);
+  }
+  // A standard bound on the rounding error of the shoelace sum.
+  const double error_bound = static_cast<double>(n + 3) * std::numeric_limits<double>::epsilon() * magnitude;
+  if (!(std::abs(sum) > error_bound))
+    throw Invalid_input(shape, Invalid_input::npos, "zero area: the orientation of the polygon is undefined");
+  return sum;
+}
+
+// Walking a clockwise polygon backwards from vertex 0 visits vertex 0, n-1,
+// ..., 1; its k-th edge is the reversed input edge n-1-k.
+std::vector<Point_2d> counterclockwise_edges(const Polygon_2d& polygon, std::size_t shape) {
+  std::vector<Point_2d> edges = checked_edges(polygon, shape);
+  if (checked_twice_area(polygon, shape) < 0.0) {
+    std::reverse(edges.begin(), edges.end());
+    for (Point_2d& e : edges) e = {-e.x, -e.y};
+  }
+  return edges;
+}
+
+Turning_function turning_function_of_edges(const std::vector<Point_2d>& edges) {
+  std::vector<double> lengths(edges.size());
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    lengths[k] = std::hypot(edges[k].x, edges[k].y);
+    perimeter += lengths[k];
+  }
+  Turning_function f;
+  f.breakpoints.push_back(0.0);
+  f.angles.push_back(std::atan2(edges[0].y, edges[0].x));
+  double walked = 0.0;
+  double angle = f.angles[0];
+  for (std::size_t k = 1; k < edges.size(); ++k) {
+    walked += lengths[k - 1];
+    angle += std::atan2(cross(edges[k - 1], edges[k]), dot(edges[k - 1], edges[k]));
+    // `walked` is a prefix of the sum that gave `perimeter`, so s <= 1; an
+    // edge below the resolution leaves a piece of width 0, which is dropped.
+    const double s = walked / perimeter;
+    if (s >= 1.0) break;
+    if (s > f.breakpoints.back()) {
+      f.breakpoints.push_back(s);
+      f.angles.push_back(angle);
+    } else {
+      f.angles.back() = angle;
+    }
+  }
+  return f;
+}
+
+Turning_function checked_turning_function(const Polygon_2d& polygon, std::size_t shape) {
+  return turning_function_of_edges(counterclockwise_edges(polygon, shape));
+}
+
+// The jump of the extended turning function at each breakpoint: the turn at
+// the vertex there, where jump 0 closes the loop, so the jumps sum to 2 pi.
+std::vector<double> jumps(const Turning_function& f) {
+  const std::size_t m = f.angles.size();
+  std::vector<double> d(m);
+  d[0] = f.angles[0] + two_pi - f.angles[m - 1];
+  for (std::size_t i = 1; i < m; ++i) d[i] = f.angles[i] - f.angles[i - 1];
+  return d;
+}
+
+// ---------------------------------------------------------------------------
+// The objective at one shift, from scratch
+
+// Calls visit(width, value) for the pieces, in order, of the step function
+// f_t(s) = Theta_P(s + t) - Theta_Q(s) on s in [0, 1), for t in [0, 1).
+// The widths add up to 1.
+template <class Visitor>
+void for_each_piece(const Turning_function& P, const Turning_function& Q, double t, Visitor&& visit) {
+  const std::vector<double>& a = P.breakpoints;
+  const std::vector<double>& b = Q.breakpoints;
+  const std::size_t m = a.size();
+  const std::size_t n = b.size();
+  // P's pieces are visited from the one containing t, once around and back
+  // to it: the (first + k)-th piece for k = 0..m, one lap (+2 pi) after index m-1.
+  const std::size_t first = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), t) - a.begin()) - 1;
+  std::size_t k = 0;
+  std::size_t j = 0;
+  auto p_value = [&] {
+    const std::size_t i = first + k;
+    return i < m ? P.angles[i] : P.angles[i - m] + two_pi;
+  };
+  auto p_end = [&] {
+    if (k == m) return infinity;
+    const std::size_t i = first + k + 1;
+    return i < m ? a[i] - t : (a[i - m] + 1.0) - t;
+  };
+  auto q_end = [&] { return j + 1 < n ? b[j + 1] : infinity; };
+  double s = 0.0;
+  for (;;) {
+    const double end = std::min(p_end(), q_end());
+    if (end >= 1.0) {
+      visit(1.0 - s, p_value() - Q.angles[j]);
+      return;
+    }
+    visit(end - s, p_value() - Q.angles[j]);
+    s = end;
+    while (p_end() <= s) ++k;
+    while (q_end() <= s) ++j;
+  }
+}
+
+// Weighted mean and spread (sum of w (x - mean)^2) in one stable pass
+// (West 1979): the objective is a small difference of large integrals when
+// the shapes are alike, and this keeps it accurate.
+struct Moments {
+  double weight = 0.0;
+  double mean = 0.0;
+  double spread = 0.0;
+
+  void add(double w, double x) {
+    weight += w;
+    const double delta = x - mean;
+    mean += delta * (w / weight);
+    spread += w * delta * (x - mean);
+  }
+};
+
+Moments moments_at(const Turning_function& P, const Turning_function& Q, double t) {
+  Moments moments;
+  for_each_piece(P, Q, t, [&moments](double w, double x) { moments.add(w, x); });
+  return moments;
+}
+
+// For a fixed shift the best rotation is minus the mean of f_t and the
+// squared objective is then the spread.
+Turning_distance_result result_at(const Turning_function& P, const Turning_function& Q, double t) {
+  const Moments moments = moments_at(P, Q, t);
+  return {std::sqrt(std::max(0.0, moments.spread)), t, -moments.mean};
+}
+
+// The critical shift that puts breakpoint a of P onto breakpoint b of Q, in
+// (0, 1]; 1 stands for 0 (a == b, or a just below b after rounding).
+double aligning_shift(double a, double b) {
+  const double t = a - b;
+  return t > 0.0 ? t : t + 1.0;
+}
+
+// ---------------------------------------------------------------------------
+// The sweep over the critical shifts
+//
+// Let A(t) = integral f_t^2 and M(t) = integral f_t, so that the squared
+// objective is F(t) = A(t) - M(t)^2. Since Theta_P(s + 1) = Theta_P(s) + 2 pi,
+// M(t) = M(0) + 2 pi t. A is continuous and piecewise linear: its slope
+// changes only when a jump of Theta_P(. + t) passes a jump of Theta_Q, i.e. at
+// the critical shift t = a_i - b_j (mod 1), and then by 2 d_i e_j, with d_i,
+// e_j the jumps (turns) there. Between two critical shifts F is linear minus a
+// convex quadratic, hence concave, so its minimum over t is at a critical
+// shift (Arkin et al.).
+
+struct Event {
+  double shift;
+  double slope_change;
+};
+
+// The events of the breakpoint pairs (i, j), in one list per breakpoint j of
+// Q, each sorted by shift: list j starts at the first breakpoint of P after
+// b_j and wraps around.
+class Event_lists {
+ public:
+  Event_lists(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
+              const std::vector<double>& e)
+      : a_(P.breakpoints), b_(Q.breakpoints), d_(d), e_(e), start_(b_.size()), taken_(b_.size(), 0) {
+    for (std::size_t j = 0; j < b_.size(); ++j)
+      start_[j] = static_cast<std::size_t>(std::upper_bound(a_.begin(), a_.end(), b_[j]) - a_.begin());
+  }
+
+  // Moves the events with a shift below `end` to `out`, list by list.
+  void take_before(double end, std::vector<Event>& out) {
+    const std::size_t m = a_.size();
+    for (std::size_t j = 0; j < b_.size(); ++j) {
+      for (std::size_t& k = taken_[j]; k < m; ++k) {
+        const std::size_t i = (start_[j] + k) % m;
+        const double t = aligning_shift(a_[i], b_[j]);
+        if (t >= end) break;
+        out.push_back({t, 2.0 * d_[i] * e_[j]});
+      }
+    }
+  }
+
+ private:
+  const std::vector<double>& a_;
+  const std::vector<double>& b_;
+  const std::vector<double>& d_;
+  const std::vector<double>& e_;
+  std::vector<std::size_t> start_;
+  std::vector<std::size_t> taken_;
+};
+
+// dA/dt just after t = 0. The term integral Theta_P(s + t)^2 grows at the rate
+// Theta_P(t + 1)^2 - Theta_P(t)^2 = 4 pi Theta_P(t) + 4 pi^2; the cross term
+// -2 integral Theta_P(s + t) Theta_Q(s) changes at the rate -2 sum_i d_i
+// Theta_Q(position of jump i), and just after t = 0 jump i is just left of
+// a_i (jump 0 just left of 1).
+double initial_slope(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d) {
+  const std::vector<double>& a = P.breakpoints;
+  const std::vector<double>& b = Q.breakpoints;
+  double cross_rate = d[0] * Q.angles.back();
+  std::size_t j = 0;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    while (j + 1 < b.size() && b[j + 1] < a[i]) ++j;
+    cross_rate += d[i] * Q.angles[j];
+  }
+  return 4.0 * pi * P.angles[0] + 4.0 * pi * pi - 2.0 * cross_rate;
+}
+
+// Follows A and F through the events in increasing order of shift and keeps
+// the shift of the smallest F seen.
+class Shift_sweep {
+ public:
+  Shift_sweep(const Moments& at_zero, double slope)
+      : mean_at_zero_(at_zero.mean),
+        integral_of_square_(at_zero.spread + at_zero.mean * at_zero.mean),
+        slope_(slope),
+        best_value_(at_zero.spread) {}
+
+  void pass(const Event& event) {
+    integral_of_square_ += slope_ * (event.shift - shift_);
+    shift_ = event.shift;
+    slope_ += event.slope_change;
+    const double mean = mean_at_zero_ + two_pi * shift_;
+    const double value = integral_of_square_ - mean * mean;
+    if (value < best_value_) {
+      best_value_ = value;
+      best_shift_ = shift_;
+    }
+  }
+
+  double best_shift() const { return best_shift_; }
+
+ private:
+  double mean_at_zero_;
+  double integral_of_square_;
+  double slope_;
+  double shift_ = 0.0;
+  double best_value_;
+  double best_shift_ = 0.0;
+};
+
+// Events are sorted a block of shifts at a time to keep memory small; a block
+// holds this many events on average.
+constexpr std::size_t events_per_block = std::size_t(1) << 16;
+
+// The critical shift that minimises the incrementally computed objective.
+double best_critical_shift(const Turning_function& P, const Turning_function& Q) {
+  const std::vector<double> d = jumps(P);
+  const std::vector<double> e = jumps(Q);
+  Event_lists lists(P, Q, d, e);
+  Shift_sweep sweep(moments_at(P, Q, 0.0), initial_slope(P, Q, d));
+  const std::size_t blocks = std::max<std::size_t>(1, P.breakpoints.size() * Q.breakpoints.size() / events_per_block);
+  std::vector<Event> events;
+  for (std::size_t block = 1; block <= blocks; ++block) {
+    // Shifts of 1 and above stand for 0, the starting point of the sweep.
+    const double end = block == blocks ? 1.0 : static_cast<double>(block) / static_cast<double>(blocks);
+    events.clear();
+    lists.take_before(end, events);
+    std::sort(events.begin(), events.end(), [](const Event& x, const Event& y) { return x.shift < y.shift; });
+    for (const Event& event : events) sweep.pass(event);
+  }
+  return sweep.best_shift();
+}
+
+// Shift t of P against Q is shift 1 - t of Q against P: the objective is the
+// same function of f_t over one period.
+double opposite_shift(double t) {
+  const double opposite = 1.0 - t;
+  return opposite < 1.0 ? opposite : 0.0;
+}
+
+}  // namespace
+
+Turning_function turning_function(const Polygon_2d& polygon) { return checked_turning_function(polygon, no_shape); }
+
+Turning_distance_result turning_function_distance_details(const Polygon_2d& P, const Polygon_2d& Q) {
+  const Turning_function fP = checked_turning_function(P, 0);
+  const Turning_function fQ = checked_turning_function(Q, 1);
+  // The sweep keeps one list per breakpoint of its second argument: give it
+  // the smaller function.
+  const double t = fQ.breakpoints.size() <= fP.breakpoints.size() ? best_critical_shift(fP, fQ)
+                                                                   : opposite_shift(best_critical_shift(fQ, fP));
+  return result_at(fP, fQ, t);
+}
+
+double turning_function_distance(const Polygon_2d& P, const Polygon_2d& Q) {
+  return turning_function_distance_details(P, Q).distance;
+}
+
+Turning_distance_result turning_function_distance_brute_force(const Polygon_2d& P, const Polygon_2d& Q) {
+  const Turning_function fP = checked_turning_function(P, 0);
+  const Turning_function fQ = checked_turning_function(Q, 1);
+  // The minimum over all shifts is at a critical shift (see the sweep above).
+  Turning_distance_result best = result_at(fP, fQ, 0.0);
+  for (double a : fP.breakpoints) {
+    for (double b : fQ.breakpoints) {
+      const double t = aligning_shift(a, b);
+      if (t >= 1.0) continue;
+      const Turning_distance_result candidate = result_at(fP, fQ, t);
+      if (candidate.distance < best.distance) best = candidate;
+    }
+  }
+  return best;
+}
+
+double turning_function_distance_at(const Polygon_2d& P, const Polygon_2d& Q, double shift, double rotation) {
+  if (!std::isfinite(shift) || !std::isfinite(rotation))
+    throw std::invalid_argument("turning_function_distance_at: the shift and the rotation must be finite");
+  const Turning_function fP = checked_turning_function(P, 0);
+  const Turning_function fQ = checked_turning_function(Q, 1);
+  // Whole laps of the shift become whole turns of the rotation.
+  const double laps = std::floor(shift);
+  double t = shift - laps;
+  double theta = rotation + two_pi * laps;
+  if (t >= 1.0) {
+    t = 0.0;
+    theta += two_pi;
+  }
+  double integral = 0.0;
+  for_each_piece(fP, fQ, t, [&integral, theta](double w, double x) { integral += w * (x + theta) * (x + theta); });
+  return std::sqrt(integral);
+}
+
+}  // namespace polyblend

@@ -1,0 +1,34 @@
+#include "commands.h"
+
+#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/Invalid_input.h>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace polyblend;
+  CLI::App app{"polyblend: blend many polygonal shapes through compatible hierarchies of triangles"};
+  app.require_subcommand(1);
+  int exit_code = cli::success;
+  cli::add_commands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "polyblend: error: " << e.what() << " (see --help)\n";
+    return cli::bad_input;
+  } catch (const cli::Processing_failure& e) {
+    std::cerr << "polyblend: error: " << e.what() << '\n';
+    return cli::failure;
+  } catch (const Construction_error& e) {
+    std::cerr << "polyblend: error: " << e.what() << '\n';
+    return cli::failure;
+  } catch (const std::exception& e) {  // Invalid_input, File_error, Topology_error: the input's fault
+    std::cerr << "polyblend: error: " << e.what() << '\n';
+    return cli::bad_input;
+  }
+  return exit_code;
+}

@@ -1,0 +1,238 @@
+#include <polyblend/io/hierarchy_json.h>
+#include <polyblend/io/poly.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <limits>
+#include <ostream>
+
+namespace polyblend {
+
+using Json = nlohmann::ordered_json;
+
+bool Hierarchy_document::has_rational_coordinates() const {
+  for (const auto& shape : points)
+    for (const auto& xy : shape)
+      if (!xy[0].rational.empty() || !xy[1].rational.empty()) return true;
+  return false;
+}
+
+namespace {
+
+Json coordinate_json(const Exact_coordinate& c) { return c.rational.empty() ? Json(c.value) : Json(c.rational); }
+
+Json event_json(const Hierarchy_event& e) {
+  if (e.kind == Hierarchy_event::Kind::insert)
+    return Json{{"op", "insert"}, {"vertex", e.vertex}, {"after", e.after}, {"before", e.before}};
+  return Json{{"op", "remove"}, {"vertex", e.vertex}, {"level", e.level}};
+}
+
+Json triangle_json(const Hierarchy_triangle& t) {
+  return Json{{"detail", t.detail},
+              {"base", {t.base[0], t.base[1]}},
+              {"level", t.level},
+              {"parent", t.parent == Hierarchy_triangle::no_parent ? Json(nullptr) : Json(t.parent)}};
+}
+
+// One element per line keeps large files readable and diffable.
+void write_array(std::ostream& out, const char* name, const std::vector<Json>& items, bool last) {
+  out << "  \"" << name << "\": [";
+  for (std::size_t i = 0; i < items.size(); ++i) out << (i ? ",\n    " : "\n    ") << items[i].dump();
+  out << (items.empty() ? "]" : "\n  ]") << (last ? "\n" : ",\n");
+}
+
+// ----- reading -----------------------------------------------------------
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw File_error(source_ + ": " + (path.empty() ? "" : path + ": ") + what);
+  }
+
+  const Json& field(const Json& object, const std::string& path, const char* name) const {
+    if (!object.is_object()) fail(path, "expected an object");
+    const auto it = object.find(name);
+    if (it == object.end()) fail(join(path, name), "missing field");
+    return *it;
+  }
+
+  std::size_t index(const Json& value, const std::string& path, std::size_t limit, const char* what) const {
+    if (!value.is_number_integer() || value.get<long long>() < 0)
+      fail(path, std::string("expected a non-negative integer (") + what + ")");
+    const auto v = value.get<unsigned long long>();
+    if (v >= limit) fail(path, std::string(what) + " " + std::to_string(v) + " is out of range (at most " + std::to_string(limit - 1) + ")");
+    return static_cast<std::size_t>(v);
+  }
+
+  int level(const Json& value, const std::string& path) const {
+    if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > std::numeric_limits<int>::max())
+      fail(path, "expected a level (a positive integer)");
+    return value.get<int>();
+  }
+
+  const Json& array(const Json& value, const std::string& path, std::size_t size = npos) const {
+    if (!value.is_array()) fail(path, "expected an array");
+    if (size != npos && value.size() != size)
+      fail(path, "expected " + std::to_string(size) + " elements, found " + std::to_string(value.size()));
+    return value;
+  }
+
+  Exact_coordinate coordinate(const Json& value, const std::string& path) const {
+    if (value.is_number()) {
+      const double d = value.get<double>();
+      if (!std::isfinite(d)) fail(path, "coordinate is not finite");
+      return {d, ""};
+    }
+    if (!value.is_string()) fail(path, "expected a number or a rational \"p/q\"");
+    const std::string text = value.get<std::string>();
+    const std::size_t slash = text.find('/');
+    auto integer = [](const std::string& s, bool allow_sign) {
+      std::size_t start = allow_sign && !s.empty() && s[0] == '-' ? 1 : 0;
+      return s.size() > start && s.find_first_not_of("0123456789", start) == std::string::npos;
+    };
+    if (slash == std::string::npos || !integer(text.substr(0, slash), true) || !integer(text.substr(slash + 1), false) ||
+        text.find_first_not_of('0', slash + 1) == std::string::npos)
+      fail(path, "expected a rational \"p/q\" of decimal integers (q > 0), found \"" + text + "\"");
+    return {std::stod(text.substr(0, slash)) / std::stod(text.substr(slash + 1)), text};
+  }
+
+  static std::string join(const std::string& path, const std::string& name) { return path.empty() ? name : path + "." + name; }
+  static std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+ private:
+  std::string source_;
+};
+
+std::vector<Hierarchy_event> read_events(const Reader& r, const Json& root, std::size_t vertex_count) {
+  const Json& events = r.array(r.field(root, "", "events"), "events");
+  std::vector<Hierarchy_event> out;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const std::string path = Reader::at("events", i);
+    const Json& e = events[i];
+    const Json& op = r.field(e, path, "op");
+    const auto vertex = static_cast<Vertex_id>(r.index(r.field(e, path, "vertex"), path + ".vertex", vertex_count, "vertex"));
+    if (op == "insert") {
+      const auto after = static_cast<Vertex_id>(r.index(r.field(e, path, "after"), path + ".after", vertex_count, "vertex"));
+      const auto before = static_cast<Vertex_id>(r.index(r.field(e, path, "before"), path + ".before", vertex_count, "vertex"));
+      out.push_back(Hierarchy_event::insertion(vertex, after, before, 0));
+    } else if (op == "remove") {
+      out.push_back(Hierarchy_event::removal(vertex, r.level(r.field(e, path, "level"), path + ".level")));
+    } else {
+      r.fail(path + ".op", "expected \"insert\" or \"remove\"");
+    }
+  }
+  // An insertion belongs to the level of the removal that follows it.
+  int next_level = 0;
+  for (auto it = out.rbegin(); it != out.rend(); ++it) {
+    if (it->kind == Hierarchy_event::Kind::remove)
+      next_level = it->level;
+    else
+      it->level = next_level;
+  }
+  return out;
+}
+
+std::vector<Hierarchy_triangle> read_triangles(const Reader& r, const Json& root, std::size_t vertex_count) {
+  const Json& triangles = r.array(r.field(root, "", "triangles"), "triangles");
+  std::vector<Hierarchy_triangle> out;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const std::string path = Reader::at("triangles", i);
+    const Json& t = triangles[i];
+    Hierarchy_triangle tri;
+    tri.detail = static_cast<Vertex_id>(r.index(r.field(t, path, "detail"), path + ".detail", vertex_count, "vertex"));
+    const Json& base = r.array(r.field(t, path, "base"), path + ".base", 2);
+    for (int k = 0; k < 2; ++k)
+      tri.base[k] = static_cast<Vertex_id>(r.index(base[k], Reader::at(path + ".base", k), vertex_count, "vertex"));
+    tri.level = r.level(r.field(t, path, "level"), path + ".level");
+    const Json& parent = r.field(t, path, "parent");
+    if (!parent.is_null()) tri.parent = r.index(parent, path + ".parent", triangles.size(), "triangle index");
+    out.push_back(tri);
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_hierarchy_json(std::ostream& out, const Hierarchy_document& doc) {
+  const Hierarchy_topology& t = doc.topology;
+  out << "{\n"
+      << "  \"format\": \"polyblend.hierarchy\",\n"
+      << "  \"version\": 1,\n"
+      << "  \"shape_count\": " << doc.points.size() << ",\n"
+      << "  \"input_vertex_count\": " << t.input_vertex_count() << ",\n"
+      << "  \"vertex_count\": " << t.vertex_count() << ",\n"
+      << "  \"level_count\": " << t.level_count() << ",\n";
+  std::vector<Json> shapes;
+  for (const auto& shape : doc.points) {
+    Json points = Json::array();
+    for (const auto& xy : shape) points.push_back(Json::array({coordinate_json(xy[0]), coordinate_json(xy[1])}));
+    shapes.push_back(std::move(points));
+  }
+  write_array(out, "points", shapes, false);
+  std::vector<Json> events, triangles;
+  for (const auto& e : t.events()) events.push_back(event_json(e));
+  for (const auto& tri : t.triangles()) triangles.push_back(triangle_json(tri));
+  write_array(out, "events", events, false);
+  write_array(out, "triangles", triangles, false);
+  out << "  \"root\": " << t.root() << "\n}\n";
+}
+
+void write_hierarchy_json(const std::string& path, const Hierarchy_document& doc) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw File_error(path + ": cannot open the file for writing");
+  write_hierarchy_json(out, doc);
+  if (!out.flush()) throw File_error(path + ": writing failed");
+}
+
+Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& source) {
+  const Reader r(source);
+  Json root;
+  try {
+    root = Json::parse(in);
+  } catch (const Json::parse_error& e) {
+    r.fail("", std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!root.is_object()) r.fail("", "expected a JSON object");
+  if (r.field(root, "", "format") != "polyblend.hierarchy") r.fail("format", "expected \"polyblend.hierarchy\"");
+  if (r.field(root, "", "version") != 1) r.fail("version", "unsupported version (this reader knows version 1)");
+  const Json& points = r.array(r.field(root, "", "points"), "points");
+  const std::size_t shape_count = r.index(r.field(root, "", "shape_count"), "shape_count", points.size() + 1, "shape count");
+  if (shape_count == 0 || shape_count != points.size())
+    r.fail("shape_count", "is " + std::to_string(shape_count) + " but \"points\" has " + std::to_string(points.size()) + " shapes");
+  const std::size_t vertex_count = points.empty() || !points[0].is_array() ? 0 : points[0].size();
+  const std::size_t n = r.index(r.field(root, "", "input_vertex_count"), "input_vertex_count", vertex_count + 1, "input vertex count");
+  if (r.index(r.field(root, "", "vertex_count"), "vertex_count", vertex_count + 1, "vertex count") != vertex_count)
+    r.fail("vertex_count", "does not match the " + std::to_string(vertex_count) + " points of shape 0");
+  if (n < 3) r.fail("input_vertex_count", "a polygon needs at least 3 vertices");
+
+  Hierarchy_document doc;
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    const std::string path = Reader::at("points", s);
+    const Json& shape = r.array(points[s], path, vertex_count);
+    doc.points.emplace_back();
+    for (std::size_t v = 0; v < shape.size(); ++v) {
+      const std::string pv = Reader::at(path, v);
+      const Json& xy = r.array(shape[v], pv, 2);
+      doc.points.back().push_back({r.coordinate(xy[0], pv + "[0]"), r.coordinate(xy[1], pv + "[1]")});
+    }
+  }
+  std::vector<Hierarchy_event> events = read_events(r, root, vertex_count);
+  std::vector<Hierarchy_triangle> triangles = read_triangles(r, root, vertex_count);
+  if (triangles.empty()) r.fail("triangles", "expected at least the root triangle");
+  if (r.index(r.field(root, "", "root"), "root", triangles.size(), "triangle index") != triangles.size() - 1)
+    r.fail("root", "the root must be the last triangle");
+  doc.topology = Hierarchy_topology(n, vertex_count, std::move(events), std::move(triangles));
+  return doc;
+}
+
+Hierarchy_document read_hierarchy_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw File_error(path + ": cannot open the file for reading");
+  return read_hierarchy_json(in, path);
+}
+
+}  // namespace polyblend

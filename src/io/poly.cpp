@@ -1,0 +1,117 @@
+#include <polyblend/io/poly.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <vector>
+
+namespace polyblend {
+
+namespace {
+
+// Splits the stream into whitespace-separated tokens, keeping line numbers.
+class Token_reader {
+ public:
+  Token_reader(std::istream& in, const std::string& source) : in_(in), source_(source) {}
+
+  bool next(std::string& token) {
+    while (pending_.empty() || cursor_ == pending_.size()) {
+      std::string line;
+      if (!std::getline(in_, line)) return false;
+      ++line_;
+      if (line.find('\0') != std::string::npos) fail(line_, "binary data (a NUL byte)");
+      std::istringstream words(line);
+      pending_.clear();
+      cursor_ = 0;
+      for (std::string w; words >> w;) pending_.push_back(w);
+    }
+    token = pending_[cursor_++];
+    return true;
+  }
+
+  [[noreturn]] void fail(std::size_t line, const std::string& what) const {
+    throw File_error(source_ + ":" + std::to_string(line) + ": " + what);
+  }
+  [[noreturn]] void fail(const std::string& what) const { fail(line_, what); }
+  std::size_t line() const { return line_; }
+
+ private:
+  std::istream& in_;
+  std::string source_;
+  std::vector<std::string> pending_;
+  std::size_t cursor_ = 0;
+  std::size_t line_ = 0;
+};
+
+bool parse_double(const std::string& token, double& value) {
+  const char* begin = token.data();
+  const char* end = begin + token.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  return ec == std::errc() && ptr == end;
+}
+
+std::size_t parse_count(Token_reader& reader) {
+  std::string token;
+  if (!reader.next(token)) reader.fail(reader.line() + 1, "expected the vertex count, found an empty file");
+  if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos)
+    reader.fail("expected the vertex count (a non-negative integer), found '" + token + "'");
+  unsigned long long count = 0;
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), count);
+  if (ec != std::errc() || ptr != token.data() + token.size() || count > (1ull << 40))
+    reader.fail("vertex count '" + token + "' is too large");
+  return static_cast<std::size_t>(count);
+}
+
+}  // namespace
+
+Polygon_2d read_poly(std::istream& in, const std::string& source) {
+  Token_reader reader(in, source);
+  const std::size_t count = parse_count(reader);
+  Polygon_2d polygon;
+  polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // the data, not the header, decides the size
+  std::string token;
+  for (std::size_t i = 0; i < count; ++i) {
+    double xy[2];
+    for (double& c : xy) {
+      if (!reader.next(token))
+        reader.fail(reader.line() + 1, "the file declares " + std::to_string(count) + " vertices but ends after " +
+                                           std::to_string(i));
+      if (!parse_double(token, c)) reader.fail("expected a number for vertex " + std::to_string(i) + ", found '" + token + "'");
+      if (!std::isfinite(c)) reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate '" + token + "'");
+    }
+    polygon.push_back({xy[0], xy[1]});
+  }
+  if (reader.next(token))
+    reader.fail("unexpected data '" + token + "' after the " + std::to_string(count) + " declared vertices");
+  return polygon;
+}
+
+Polygon_2d read_poly(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw File_error(path + ": cannot open the file for reading");
+  return read_poly(in, path);
+}
+
+std::string format_double(double value) {
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, ec == std::errc() ? ptr : buffer);
+}
+
+void write_poly(std::ostream& out, const Polygon_2d& polygon) {
+  out << polygon.size() << '\n';
+  for (const Point_2d& p : polygon) out << format_double(p.x) << ' ' << format_double(p.y) << '\n';
+}
+
+void write_poly(const std::string& path, const Polygon_2d& polygon) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw File_error(path + ": cannot open the file for writing");
+  write_poly(out, polygon);
+  if (!out.flush()) throw File_error(path + ": writing failed");
+}
+
+}  // namespace polyblend

@@ -1,0 +1,121 @@
+#include <polyblend/Invalid_input.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/io/svg.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+namespace polyblend {
+
+namespace {
+constexpr double margin = 10.0;
+constexpr double caption_height = 18.0;
+}  // namespace
+
+Svg_canvas::Svg_canvas(int columns, int rows, double panel_size)
+    : columns_(columns), rows_(rows), panel_(panel_size), frames_(static_cast<std::size_t>(columns) * rows) {}
+
+void Svg_canvas::fit(int column, int row, const std::vector<Polygon_2d>& contents) {
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+  for (const Polygon_2d& poly : contents)
+    for (const Point_2d& p : poly) {
+      xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
+      ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+    }
+  if (!(xmax >= xmin)) return;
+  const double extent = std::max({xmax - xmin, ymax - ymin, std::numeric_limits<double>::min()});
+  const double inner = panel_ - 2 * margin;
+  Frame& f = frame(column, row);
+  f.scale = inner / extent;
+  // Centre the contents; y grows downwards in SVG, so flip it.
+  f.x0 = column * panel_ + margin + (inner - (xmax - xmin) * f.scale) / 2 - xmin * f.scale;
+  f.y0 = row * (panel_ + caption_height) + margin + (inner + (ymax - ymin) * f.scale) / 2 + ymin * f.scale;
+}
+
+void Svg_canvas::polygon(int column, int row, const Polygon_2d& polygon, const std::string& attributes) {
+  if (polygon.empty()) return;
+  const Frame& f = frame(column, row);
+  body_ << "<path d=\"";
+  char buffer[64];
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, "%c%.2f %.2f", i ? 'L' : 'M', f.x0 + polygon[i].x * f.scale,
+                  f.y0 - polygon[i].y * f.scale);
+    body_ << buffer;
+  }
+  body_ << "Z\" " << attributes << "/>\n";
+}
+
+void Svg_canvas::caption(int column, int row, const std::string& text) {
+  body_ << "<text x=\"" << column * panel_ + panel_ / 2 << "\" y=\"" << row * (panel_ + caption_height) + panel_ + 8
+        << "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"12\">" << text << "</text>\n";
+}
+
+std::string Svg_canvas::str() const {
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << columns_ * panel_ << "\" height=\""
+      << rows_ * (panel_ + caption_height) << "\" viewBox=\"0 0 " << columns_ * panel_ << ' '
+      << rows_ * (panel_ + caption_height) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << body_.str() << "</svg>\n";
+  return out.str();
+}
+
+void Svg_canvas::save(const std::string& path) const {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw File_error(path + ": cannot open the file for writing");
+  out << str();
+  if (!out.flush()) throw File_error(path + ": writing failed");
+}
+
+std::string level_colour(int level, int levels) {
+  // From pale yellow (level 1, fine details) to dark blue (the root).
+  const double t = levels > 1 ? static_cast<double>(level - 1) / (levels - 1) : 1.0;
+  const double from[3] = {255, 237, 160}, to[3] = {8, 29, 88};
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", static_cast<int>(from[0] + t * (to[0] - from[0])),
+                static_cast<int>(from[1] + t * (to[1] - from[1])), static_cast<int>(from[2] + t * (to[2] - from[2])));
+  return buffer;
+}
+
+void write_levels_svg(const std::string& path, const Hierarchy_topology& topology,
+                      const std::vector<Polygon_2d>& points) {
+  const int levels = topology.level_count();
+  std::vector<int> shown;
+  for (int k = 0; k <= 4; ++k) shown.push_back(static_cast<int>(std::lround(k * levels / 4.0)));
+  shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
+  Svg_canvas canvas(1 + static_cast<int>(shown.size()), static_cast<int>(points.size()));
+  const auto& triangles = topology.triangles();
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    const int row = static_cast<int>(s);
+    auto polygon_of = [&](const std::vector<Vertex_id>& ids) {
+      Polygon_2d out;
+      for (Vertex_id v : ids) out.push_back(points[s][v]);
+      return out;
+    };
+    const Polygon_2d input = polygon_of(topology.polygon_at_level(0));
+    for (int column = 0; column <= static_cast<int>(shown.size()); ++column) canvas.fit(column, row, {input});
+    // Coarse triangles first, so that finer ones are drawn on top.
+    std::vector<std::size_t> order(triangles.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return triangles[a].level > triangles[b].level; });
+    for (std::size_t t : order) {
+      const Hierarchy_triangle& tri = triangles[t];
+      canvas.polygon(0, row, polygon_of({tri.base[0], tri.detail, tri.base[1]}),
+                     "fill=\"" + level_colour(tri.level, levels) + "\" stroke=\"#333\" stroke-width=\"0.3\"");
+    }
+    canvas.caption(0, row, "shape " + std::to_string(s) + ": triangles by level");
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+      const int column = static_cast<int>(k) + 1;
+      canvas.polygon(column, row, input, "fill=\"none\" stroke=\"#bbb\" stroke-width=\"0.6\"");
+      canvas.polygon(column, row, polygon_of(topology.polygon_at_level(shown[k])),
+                     "fill=\"" + level_colour(std::max(shown[k], 1), levels) + "\" fill-opacity=\"0.6\" stroke=\"#111\" stroke-width=\"1\"");
+      canvas.caption(column, row, "level " + std::to_string(shown[k]));
+    }
+  }
+  canvas.save(path);
+}
+
+}  // namespace polyblend

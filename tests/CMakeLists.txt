@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(POLYBLEND_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(polyblend_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE polyblend::polyblend GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE POLYBLEND_TEST_DATA_DIR="${POLYBLEND_TEST_DATA_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+polyblend_test(test_hierarchy test_hierarchy.cpp)
