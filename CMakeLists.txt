@@ -30,6 +30,8 @@ add_library(polyblend
   src/io/poly.cpp
   src/io/hierarchy_json.cpp
   src/io/svg.cpp
+  src/Numeric_hierarchy.cpp
+  src/Blender.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC

@@ -166,8 +166,8 @@ void Blender::place_root(const Frame_weights& f, Blend_trace* trace) {
     mid.x += w[s] * h.root_midpoint_[s].x;
     mid.y += w[s] * h.root_midpoint_[s].y;
   }
-  direction_[0] = b.angle;
-  const Placement p = place(b.shape, mid, 1.0, b.angle);
+  direction_[0] = internal::wrap_angle(b.angle);
+  const Placement p = place(b.shape, mid, 1.0, direction_[0]);
   position_[h.base_start_[0]] = p.start;
   position_[h.base_end_[0]] = p.end;
   position_[h.detail_[0]] = p.apex;
@@ -187,8 +187,9 @@ void Blender::place_triangle(const Frame_weights& f, std::size_t k, Blend_trace*
   double alpha = 1.0;
   if (ws != 0 && b.shape.base > 0) alpha = (1 - ws) + ws * edge_length(e0, e1) / b.shape.base;
   // The parent's placed base direction: the direction it was given when it
-  // was placed, before the averaging moved its base vertices.
-  const double direction = direction_[h.parent_slot_[k]] + b.angle;
+  // was placed, before the averaging moved its base vertices. Wrapping keeps
+  // the angle small, and so its sine and cosine accurate, down long chains.
+  const double direction = internal::wrap_angle(direction_[h.parent_slot_[k]] + b.angle);
   direction_[k] = direction;
   const Placement p = place(b.shape, mid, alpha, direction);
   add(sum_[u], p.start);

@@ -224,17 +224,25 @@ class Event_lists {
       start_[j] = static_cast<std::size_t>(std::upper_bound(a_.begin(), a_.end(), b_[j]) - a_.begin());
   }
 
-  // Moves the events with a shift below `end` to `out`, list by list.
-  void take_before(double end, std::vector<Event>& out) {
+  // Moves the events with a shift below `end` to `out`, which is empty, list
+  // by list; if there are more than `limit`, takes none and returns false.
+  bool take_before(double end, std::size_t limit, std::vector<Event>& out) {
     const std::size_t m = a_.size();
+    saved_ = taken_;
     for (std::size_t j = 0; j < b_.size(); ++j) {
       for (std::size_t& k = taken_[j]; k < m; ++k) {
-        const std::size_t i = (start_[j] + k) % m;
+        const std::size_t i = start_[j] + k < m ? start_[j] + k : start_[j] + k - m;
         const double t = aligning_shift(a_[i], b_[j]);
         if (t >= end) break;
+        if (out.size() == limit) {
+          taken_.swap(saved_);
+          out.clear();
+          return false;
+        }
         out.push_back({t, 2.0 * d_[i] * e_[j]});
       }
     }
+    return true;
   }
 
  private:
@@ -243,7 +251,9 @@ class Event_lists {
   const std::vector<double>& d_;
   const std::vector<double>& e_;
   std::vector<std::size_t> start_;
+  // Events taken from each list so far, and a copy to undo a refused block.
   std::vector<std::size_t> taken_;
+  std::vector<std::size_t> saved_;
 };
 
 // dA/dt just after t = 0. The term integral Theta_P(s + t)^2 grows at the rate
@@ -263,64 +273,148 @@ double initial_slope(const Turning_function& P, const Turning_function& Q, const
   return 4.0 * pi * P.angles[0] + 4.0 * pi * pi - 2.0 * cross_rate;
 }
 
-// Follows A and F through the events in increasing order of shift and keeps
-// the shift of the smallest F seen.
+// Sorts events by shift in expected linear time for spread-out shifts: the
+// events of a block [begin, end) of shifts go into as many equal buckets as
+// there are events, and only the buckets are sorted by comparison.
+class Event_sorter {
+ public:
+  void sort(std::vector<Event>& events, double begin, double end) {
+    const std::size_t count = events.size();
+    const double scale = static_cast<double>(count) / (end - begin);
+    if (!std::isfinite(scale)) {
+      // A range too narrow for buckets: it only happens for crowded shifts.
+      sort_range(events.begin(), events.end());
+      return;
+    }
+    auto bucket = [=](const Event& event) {
+      return std::min(count - 1, static_cast<std::size_t>((event.shift - begin) * scale));
+    };
+    bucket_start_.assign(count + 1, 0);
+    for (const Event& event : events) ++bucket_start_[bucket(event) + 1];
+    for (std::size_t k = 0; k < count; ++k) bucket_start_[k + 1] += bucket_start_[k];
+    sorted_.resize(count);
+    for (const Event& event : events) sorted_[bucket_start_[bucket(event)]++] = event;
+    // Each bucket_start_[k] has moved to the end of bucket k.
+    std::size_t first = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t last = bucket_start_[k];
+      if (last - first > 1)
+        sort_range(sorted_.begin() + static_cast<std::ptrdiff_t>(first),
+                   sorted_.begin() + static_cast<std::ptrdiff_t>(last));
+      first = last;
+    }
+    events.swap(sorted_);
+  }
+
+ private:
+  using Iterator = std::vector<Event>::iterator;
+
+  static void sort_range(Iterator first, Iterator last) {
+    std::sort(first, last, [](const Event& x, const Event& y) { return x.shift < y.shift; });
+  }
+
+  std::vector<std::size_t> bucket_start_;
+  std::vector<Event> sorted_;
+};
+
+// Follows F through the events in increasing order of shift, one block at a
+// time, and keeps the shift of the smallest F seen. A and M^2 are large next
+// to their difference F when the shapes are alike, and rounding them would
+// blur the ranking of nearby shifts; so the sweep works with differences from
+// an anchor, the shift where the block starts: the rise of A since the anchor,
+// and F(t) - F(anchor) = rise - 2 pi (t - anchor) (M(t) + M(anchor)).
 class Shift_sweep {
  public:
-  Shift_sweep(const Moments& at_zero, double slope)
-      : mean_at_zero_(at_zero.mean),
-        integral_of_square_(at_zero.spread + at_zero.mean * at_zero.mean),
-        slope_(slope),
-        best_value_(at_zero.spread) {}
+  Shift_sweep(double mean_at_zero, double slope) : mean_at_zero_(mean_at_zero), slope_(slope) {}
 
-  void pass(const Event& event) {
-    integral_of_square_ += slope_ * (event.shift - shift_);
-    shift_ = event.shift;
-    slope_ += event.slope_change;
-    const double mean = mean_at_zero_ + two_pi * shift_;
-    const double value = integral_of_square_ - mean * mean;
-    if (value < best_value_) {
-      best_value_ = value;
-      best_shift_ = shift_;
+  void pass(const std::vector<Event>& events) {
+    const double anchor = shift_;
+    const double anchor_mean_sum = 2.0 * mean_at_zero_ + two_pi * anchor;
+    // Locals keep the loop in registers.
+    double shift = shift_;
+    double slope = slope_;
+    double best_value = best_value_;
+    double best_shift = best_shift_;
+    double rise = 0.0;
+    double value = 0.0;
+    for (const Event& event : events) {
+      rise += slope * (event.shift - shift);
+      shift = event.shift;
+      slope += event.slope_change;
+      value = rise - two_pi * (shift - anchor) * (anchor_mean_sum + two_pi * shift);
+      if (value < best_value) {
+        best_value = value;
+        best_shift = shift;
+      }
     }
+    shift_ = shift;
+    slope_ = slope;
+    best_shift_ = best_shift;
+    // The next anchor is the last shift passed.
+    best_value_ = best_value - value;
   }
 
   double best_shift() const { return best_shift_; }
 
  private:
   double mean_at_zero_;
-  double integral_of_square_;
   double slope_;
   double shift_ = 0.0;
-  double best_value_;
+  // F(best shift) - F(anchor).
+  double best_value_ = 0.0;
   double best_shift_ = 0.0;
 };
 
-// Events are sorted a block of shifts at a time to keep memory small; a block
-// holds this many events on average.
-constexpr std::size_t events_per_block = std::size_t(1) << 16;
+// Events are sorted one block of shifts at a time, which keeps memory small.
+// A block should hold enough events that visiting every list once per block
+// costs little, and few enough that it stays in cache.
+std::size_t target_block_size(std::size_t list_count) {
+  return std::max<std::size_t>(std::size_t(1) << 13, 4 * list_count);
+}
+
+// Passes all events to the sweep in increasing order of shift, sorting one
+// block of shifts at a time. Blocks start as wide as spread-out events need;
+// a block that would hold more than 4 `target` events is halved, and the next
+// block is made twice or half as wide when one is far below or above the
+// target. Shifts that coincide at double resolution cannot be split, and only
+// they can exceed the limit. Shifts of 1 and above stand for 0, where the
+// sweep starts.
+void sweep_in_blocks(Event_lists& lists, std::size_t event_count, std::size_t target, Shift_sweep& sweep) {
+  const std::size_t limit = 4 * target;
+  std::vector<Event> events;
+  Event_sorter sorter;
+  double width = std::min(1.0, static_cast<double>(target) / static_cast<double>(event_count));
+  double begin = 0.0;
+  while (begin < 1.0) {
+    const double end = std::min(1.0, begin + width);
+    const double middle = begin + 0.5 * width;
+    const bool splittable = begin < middle && middle < end;
+    if (!lists.take_before(end, splittable ? limit : events.max_size(), events)) {
+      width *= 0.5;
+      continue;
+    }
+    if (!events.empty()) sorter.sort(events, begin, end);
+    sweep.pass(events);
+    if (events.size() < target / 2) width *= 2.0;
+    if (events.size() > 2 * target) width *= 0.5;
+    events.clear();
+    begin = end;
+  }
+}
 
 // The critical shift that minimises the incrementally computed objective.
 double best_critical_shift(const Turning_function& P, const Turning_function& Q) {
   const std::vector<double> d = jumps(P);
   const std::vector<double> e = jumps(Q);
   Event_lists lists(P, Q, d, e);
-  Shift_sweep sweep(moments_at(P, Q, 0.0), initial_slope(P, Q, d));
-  const std::size_t blocks = std::max<std::size_t>(1, P.breakpoints.size() * Q.breakpoints.size() / events_per_block);
-  std::vector<Event> events;
-  for (std::size_t block = 1; block <= blocks; ++block) {
-    // Shifts of 1 and above stand for 0, the starting point of the sweep.
-    const double end = block == blocks ? 1.0 : static_cast<double>(block) / static_cast<double>(blocks);
-    events.clear();
-    lists.take_before(end, events);
-    std::sort(events.begin(), events.end(), [](const Event& x, const Event& y) { return x.shift < y.shift; });
-    for (const Event& event : events) sweep.pass(event);
-  }
+  Shift_sweep sweep(moments_at(P, Q, 0.0).mean, initial_slope(P, Q, d));
+  sweep_in_blocks(lists, P.breakpoints.size() * Q.breakpoints.size(), target_block_size(Q.breakpoints.size()),
+                  sweep);
   return sweep.best_shift();
 }
 
-// Shift t of P against Q is shift 1 - t of Q against P: the objective is the
-// same function of f_t over one period.
+// Shifting P by t against Q pairs the same points as shifting Q by 1 - t
+// against P, and f_t has period 1, so the objective has the same value.
 double opposite_shift(double t) {
   const double opposite = 1.0 - t;
   return opposite < 1.0 ? opposite : 0.0;

@@ -11,3 +11,7 @@ function(polyblend_test name)
 endfunction()
 
 polyblend_test(test_hierarchy test_hierarchy.cpp)
+polyblend_test(test_local_tests test_local_tests.cpp)
+polyblend_test(test_blender test_blender.cpp)
+polyblend_test(test_blender_corpus test_blender_corpus.cpp)
+polyblend_test(test_verify test_verify.cpp)

@@ -37,7 +37,7 @@ struct Triangle_weights {
 /// One triangle as the reconstruction placed it (see Blend_trace).
 struct Placed_triangle {
   std::size_t triangle = 0;  ///< topology triangle index
-  int level = 0;
+  int level = 0;             ///< the triangle's level
   std::array<Point_2d, 2> edge;  ///< the current edge e between the base vertices; the root: its placed base
   std::array<Point_2d, 2> base;  ///< the placed base vertices, from u to w
   Point_2d apex;                 ///< the placed detail vertex
@@ -46,7 +46,8 @@ struct Placed_triangle {
 };
 
 /// The placements of one frame, in reconstruction order (root first). For
-/// tests and diagnostics; a traced frame allocates.
+/// tests and diagnostics: a traced frame may allocate, an untraced one runs
+/// code compiled without the recording.
 struct Blend_trace {
   std::vector<Placed_triangle> triangles;  ///< in reconstruction order
 };
@@ -54,9 +55,9 @@ struct Blend_trace {
 /// The blended polygon of one level: the alive vertex ids of that level in
 /// boundary order (as Hierarchy_topology::polygon_at_level) and their points.
 struct Level_polygon {
-  int level = 0;
-  std::vector<Vertex_id> ids;
-  Polygon_2d points;
+  int level = 0;                ///< 0 = the output, level_count() = the root
+  std::vector<Vertex_id> ids;   ///< the alive vertex ids, in boundary order
+  Polygon_2d points;            ///< the blended position of each id
 };
 
 /// Blends the shapes of a Numeric_hierarchy, which must outlive the Blender.

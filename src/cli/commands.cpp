@@ -51,16 +51,6 @@ std::vector<std::vector<typename Traits::Point_2>> kernel_points(const std::vect
   return out;
 }
 
-template <class Traits>
-std::vector<Polygon_2d> double_points(const Compatible_hierarchy_2<Traits>& h) {
-  std::vector<Polygon_2d> out;
-  for (std::size_t s = 0; s < h.shape_count(); ++s) {
-    out.emplace_back();
-    for (const auto& p : h.points(s)) out.back().push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
-  }
-  return out;
-}
-
 // A one-line progress display on a terminal; silent otherwise.
 std::function<void(std::size_t, std::size_t)> progress_display(const char* what) {
   if (!isatty(STDERR_FILENO)) return {};
@@ -99,7 +89,7 @@ struct Hierarchy_command {
         inputs, [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), options); });
     const double seconds = seconds_since(start);
     write_hierarchy_json(output, to_document(h));
-    if (!svg.empty()) write_levels_svg(svg, h.topology(), double_points(h));
+    if (!svg.empty()) write_levels_svg(svg, h.topology(), to_double_points(h));
     const Hierarchy_topology& t = h.topology();
     std::cout << "shapes " << h.shape_count() << ", vertices " << t.input_vertex_count() << ", triangles "
               << t.triangles().size() << ", levels " << t.level_count() << ", inserted vertices "

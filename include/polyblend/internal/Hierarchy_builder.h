@@ -239,7 +239,7 @@ class Hierarchy_builder {
   // not adjacent to a vertex removed in this step (paper Fig. 4b).
   void remove_equal_angle_vectors(const std::vector<double>& key) {
     std::vector<Entry> deferred;
-    while (top_is_current() && heap_.top().key == key) {
+    while (state_.ring().size() > 3 && top_is_current() && heap_.top().key == key) {
       Entry e = heap_.top();
       heap_.pop();
       const Vertex_id v = e.v;

@@ -1,4 +1,4 @@
-// polyblend internal: one triangle of the blend (paper 6.2, DESIGN 3) in its
+// polyblend internal: one triangle of the blend (paper 6.2) in its
 // local frame, and the measurements of a shape's triangle it starts from.
 //
 // A triangle (u, v, w) with base u -> w is kept as its three triangle

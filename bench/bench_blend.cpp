@@ -1,0 +1,76 @@
+// Benchmarks of one blend frame: the hierarchical blend and the linear
+// baseline on a given Numeric_hierarchy. The driver declares and registers
+// them per hierarchy:
+//   namespace polyblend { namespace bench {
+//   void blend_frame(benchmark::State&, const Numeric_hierarchy&);
+//   void blend_frame_scaled(benchmark::State&, const Numeric_hierarchy&);
+//   void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+//   } }
+//   benchmark::RegisterBenchmark("blend/<set>", polyblend::bench::blend_frame, std::cref(h));
+#include <polyblend/Blender.h>
+#include <polyblend/Numeric_hierarchy.h>
+
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace polyblend {
+namespace bench {
+
+namespace {
+
+// Frames of an animation: eight weight vectors that move the weight from
+// shape to shape, so that consecutive frames differ as in a morph.
+std::array<std::vector<double>, 8> animation_weights(std::size_t shape_count) {
+  std::array<std::vector<double>, 8> frames;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    frames[f].assign(shape_count, 1.0);
+    frames[f][f % shape_count] += 1.0 + static_cast<double>(f);
+  }
+  return frames;
+}
+
+void report(benchmark::State& state, const Numeric_hierarchy& h) {
+  state.SetItemsProcessed(state.iterations());
+  state.counters["vertices"] = static_cast<double>(h.input_vertex_count());
+  state.counters["shapes"] = static_cast<double>(h.shape_count());
+  state.counters["triangles"] = static_cast<double>(h.triangle_count());
+}
+
+void run_blend_frames(benchmark::State& state, const Numeric_hierarchy& h, bool scaling) {
+  Blender blender(h);
+  const std::array<std::vector<double>, 8> frames = animation_weights(h.shape_count());
+  std::size_t f = 0;
+  for (auto _ : state) {
+    const Polygon_2d& out = blender.blend(frames[f++ % frames.size()], scaling);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, h);
+}
+
+}  // namespace
+
+/// One hierarchical blend frame (uniform weights, no scaling) per iteration.
+void blend_frame(benchmark::State& state, const Numeric_hierarchy& h) { run_blend_frames(state, h, false); }
+
+/// One hierarchical blend frame with full scaling (w_s = 1) per iteration.
+void blend_frame_scaled(benchmark::State& state, const Numeric_hierarchy& h) { run_blend_frames(state, h, true); }
+
+/// One linear blend frame into a reused buffer per iteration.
+void linear_blend_frame(benchmark::State& state, const Numeric_hierarchy& h) {
+  Polygon_2d out(h.input_vertex_count());
+  const std::array<std::vector<double>, 8> frames = animation_weights(h.shape_count());
+  std::size_t f = 0;
+  for (auto _ : state) {
+    linear_blend(h, frames[f++ % frames.size()], out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, h);
+}
+
+}  // namespace bench
+}  // namespace polyblend

@@ -1,0 +1,210 @@
+// Blends of hierarchies made by the construction: the corpus sets, an
+// articulated arm, a corpus shape under rigid motion.
+#include "test_support.h"
+
+#include <polyblend/Blender.h>
+#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/Numeric_hierarchy.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace polyblend;
+using polyblend_test::Epick;
+
+constexpr double pi = 3.14159265358979323846;
+using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
+
+std::vector<Epick::Point_2> to_points(const Polygon_2d& polygon) {
+  return polyblend_test::to_kernel<Epick>(polygon);
+}
+
+Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes) {
+  std::vector<std::vector<Epick::Point_2>> points;
+  for (const Polygon_2d& shape : shapes) points.push_back(to_points(shape));
+  return make_numeric_hierarchy(Hierarchy(points));
+}
+
+// The hierarchy of a corpus set, built once per test program.
+const Numeric_hierarchy& corpus_hierarchy(const std::string& set) {
+  static std::map<std::string, std::unique_ptr<Numeric_hierarchy>> cache;
+  std::unique_ptr<Numeric_hierarchy>& h = cache[set];
+  if (!h) h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set))));
+  return *h;
+}
+
+// A lower bound of the diameter (the larger side of the bounding box), so
+// that tolerances relative to it are no looser than relative to the diameter.
+double extent(const Polygon_2d& polygon) {
+  double x0 = polygon[0].x, x1 = x0, y0 = polygon[0].y, y1 = y0;
+  for (const Point_2d& p : polygon) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  return std::max(x1 - x0, y1 - y0);
+}
+
+double distance(const Point_2d& a, const Point_2d& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double max_distance(const Polygon_2d& a, const Polygon_2d& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, distance(a[i], b[i]));
+  return d;
+}
+
+Point_2d rotated(const Point_2d& p, const Point_2d& centre, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), x = p.x - centre.x, y = p.y - centre.y;
+  return {centre.x + c * x - s * y, centre.y + s * x + c * y};
+}
+
+double signed_area(const Polygon_2d& polygon) {
+  double twice = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point_2d &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    twice += a.x * b.y - a.y * b.x;
+  }
+  return 0.5 * twice;
+}
+
+Point_2d centroid(const Polygon_2d& polygon) {
+  Point_2d c;
+  for (const Point_2d& p : polygon) {
+    c.x += p.x / polygon.size();
+    c.y += p.y / polygon.size();
+  }
+  return c;
+}
+
+double distance_up_to_translation(const Polygon_2d& a, const Polygon_2d& b) {
+  const Point_2d ca = centroid(a), cb = centroid(b);
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, distance({a[i].x - ca.x, a[i].y - ca.y}, {b[i].x - cb.x, b[i].y - cb.y}));
+  return d;
+}
+
+Polygon_2d input_points(const Numeric_hierarchy& h, std::size_t s) {
+  const Polygon_2d& p = h.points(s);
+  return Polygon_2d(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(h.input_vertex_count()));
+}
+
+// ---- the articulated arm ------------------------------------------------------
+
+// An arm of width 1: the upper arm [0, 10] x [-0.5, 0.5] and the forearm
+// [10, 20] x [-0.5, 0.5], sampled every 0.5 (82 vertices, CCW). The elbow
+// turns about its inner corner, the pivot (10, 0.5); the outer elbow corner
+// turns by half the angle, as a joint's skin would. Indices: 20 outer elbow,
+// 41 the hand's top corner, 61 the pivot, 81 the shoulder's top corner.
+constexpr std::size_t hand_top = 41, pivot_index = 61, shoulder_top = 81;
+
+Polygon_2d arm(double elbow_angle) {
+  const Point_2d pivot{10, 0.5};
+  Polygon_2d out;
+  for (int i = 0; i <= 20; ++i) out.push_back({0.5 * i, -0.5});
+  out.back() = rotated(out.back(), pivot, elbow_angle / 2);
+  for (int i = 1; i <= 20; ++i) out.push_back(rotated({10 + 0.5 * i, -0.5}, pivot, elbow_angle));
+  for (int i = 20; i >= 1; --i) out.push_back(rotated({10 + 0.5 * i, 0.5}, pivot, elbow_angle));
+  out.push_back(pivot);
+  for (int i = 19; i >= 0; --i) out.push_back({0.5 * i, 0.5});
+  return out;
+}
+
+TEST(ArticulatedMotion, ForearmKeepsItsLengthAndBendsHalfway) {
+  const double bend = 150 * pi / 180;
+  const Polygon_2d straight = arm(0), bent = arm(bend);
+  ASSERT_EQ(straight.size(), 82u);
+  const Numeric_hierarchy h = numeric_hierarchy({straight, bent});
+  const Polygon_2d hierarchical = blend(h, {0.5, 0.5});
+  const Polygon_2d linear = linear_blend(h, {0.5, 0.5});
+
+  const auto forearm = [](const Polygon_2d& p) { return distance(p[hand_top], p[pivot_index]); };
+  const auto elbow_angle = [](const Polygon_2d& p) {
+    const Point_2d upper{p[pivot_index].x - p[shoulder_top].x, p[pivot_index].y - p[shoulder_top].y};
+    const Point_2d fore{p[hand_top].x - p[pivot_index].x, p[hand_top].y - p[pivot_index].y};
+    return std::atan2(upper.x * fore.y - upper.y * fore.x, upper.x * fore.x + upper.y * fore.y);
+  };
+  std::printf("[ info     ] arm at t = 0.5: forearm %.3f (hierarchical), %.3f (linear), of 10; "
+              "bend %.1f degrees (hierarchical)\n",
+              forearm(hierarchical), forearm(linear), elbow_angle(hierarchical) * 180 / pi);
+  EXPECT_NEAR(forearm(hierarchical), 10.0, 0.1);
+  EXPECT_NEAR(elbow_angle(hierarchical), bend / 2, 7.5 * pi / 180);
+  EXPECT_LT(forearm(linear), 9.0);
+}
+
+// ---- rigid motion of a corpus shape ------------------------------------------------
+
+TEST(CorpusRigidMotion, RotatedCopiesBlendToTheIntermediateRotation) {
+  const Polygon_2d shape = read_poly(polyblend_test::data_dir() + "/sets/paper-bird-donkey-n200/mdi-bird.poly");
+  const double tolerance = 1e-9 * extent(shape);
+  for (int degrees : {10, 60, 90, 135, 170}) {
+    const double angle = degrees * pi / 180;
+    Polygon_2d moved;
+    for (const Point_2d& p : shape) {
+      const Point_2d r = rotated(p, {0, 0}, angle);
+      moved.push_back({r.x + 250, r.y - 40});
+    }
+    const Numeric_hierarchy h = numeric_hierarchy({shape, moved});
+    Blender blender(h);
+    for (double t : {0.25, 0.5, 0.75}) {
+      Polygon_2d expected;
+      for (const Point_2d& p : shape) expected.push_back(rotated(p, {0, 0}, t * angle));
+      EXPECT_LE(distance_up_to_translation(blender.blend({1 - t, t}), expected), tolerance)
+          << degrees << " degrees, t = " << t;
+    }
+    if (degrees == 90)
+      std::printf("[ info     ] bird rotated by 90 degrees, t = 0.5: linear blend keeps %.1f%% of the area\n",
+                  100 * signed_area(linear_blend(h, {0.5, 0.5})) / signed_area(shape));
+    EXPECT_LT(signed_area(linear_blend(h, {0.5, 0.5})), 0.995 * signed_area(shape));
+  }
+}
+
+// ---- every corpus set ----------------------------------------------------------------
+
+class Corpus_set : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Corpus_set, UnitWeightsReproduceEveryMember) {
+  const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
+  Blender blender(h);
+  for (std::size_t s = 0; s < h.shape_count(); ++s) {
+    std::vector<double> w(h.shape_count(), 0.0);
+    w[s] = 1;
+    const Polygon_2d expected = input_points(h, s);
+    EXPECT_LE(max_distance(blender.blend(w), expected), 1e-9 * extent(expected)) << "member " << s;
+  }
+}
+
+TEST_P(Corpus_set, TenWeightMixesGiveFiniteOutput) {
+  const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
+  const std::size_t n = h.shape_count();
+  Blender blender(h);
+  for (int mix = 0; mix < 10; ++mix) {
+    // Mixes from one dominant shape to even weights, with and without scaling.
+    std::vector<double> w(n);
+    for (std::size_t s = 0; s < n; ++s) w[s] = 1.0 + ((mix + 3 * s) % 7) * (mix % 4);
+    const Polygon_2d& out = blender.blend(w, mix % 2 == 1);
+    ASSERT_EQ(out.size(), h.input_vertex_count());
+    EXPECT_TRUE(std::all_of(out.begin(), out.end(),
+                            [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
+        << "mix " << mix;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sets, Corpus_set, ::testing::ValuesIn(polyblend_test::corpus_sets()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+}  // namespace
