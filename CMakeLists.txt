@@ -32,6 +32,7 @@ add_library(polyblend
   src/io/svg.cpp
   src/Numeric_hierarchy.cpp
   src/Blender.cpp
+  src/Turning_function_2.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC
@@ -51,6 +52,10 @@ target_compile_options(polyblend_cli PRIVATE -Wall -Wextra)
 if(POLYBLEND_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
 endif()
 if(POLYBLEND_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -1,0 +1,79 @@
+// polyblend_bench: the benchmark suite (doc/performance.md). Benchmarks on
+// corpus sets are registered here, at run time, one per set.
+#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/io/poly.h>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace polyblend {
+namespace bench {
+
+void blend_frame(benchmark::State&, const Numeric_hierarchy&);
+void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Shapes = std::vector<std::vector<Epick::Point_2>>;
+
+Shapes load_set(const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".poly") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  Shapes shapes;
+  for (const std::string& file : files) {
+    shapes.emplace_back();
+    for (const Point_2d& p : read_poly(file)) shapes.back().emplace_back(p.x, p.y);
+  }
+  return shapes;
+}
+
+void construct(benchmark::State& state, const Shapes& shapes, bool size_restriction) {
+  Compatible_hierarchy_options options;
+  options.size_restriction = size_restriction;
+  for (auto _ : state) {
+    Compatible_hierarchy_2<> h(shapes, options);
+    benchmark::DoNotOptimize(h.topology().triangles().data());
+  }
+  state.counters["vertices"] = static_cast<double>(shapes.front().size());
+  state.counters["shapes"] = static_cast<double>(shapes.size());
+}
+
+void register_corpus_benchmarks() {
+  static std::vector<std::unique_ptr<Numeric_hierarchy>> hierarchies;
+  static std::vector<std::unique_ptr<Shapes>> inputs;
+  std::vector<std::filesystem::path> sets;
+  for (const auto& entry : std::filesystem::directory_iterator(POLYBLEND_BENCH_DATA_DIR "/sets")) sets.push_back(entry.path());
+  std::sort(sets.begin(), sets.end());
+  for (const auto& dir : sets) {
+    const std::string name = dir.filename().string();
+    inputs.push_back(std::make_unique<Shapes>(load_set(dir)));
+    const Shapes& shapes = *inputs.back();
+    hierarchies.push_back(std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes))));
+    const Numeric_hierarchy& h = *hierarchies.back();
+    benchmark::RegisterBenchmark(("BM_construct_plain/" + name).c_str(), construct, std::cref(shapes), false)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_linear_blend/" + name).c_str(), linear_blend_frame, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+  }
+}
+
+}  // namespace
+}  // namespace bench
+}  // namespace polyblend
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  polyblend::bench::register_corpus_benchmarks();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,193 @@
+// Bad input is refused with a message that says what, where and why: the
+// .poly reader (file and line) and the shape validation (shape and vertex).
+#include "test_support.h"
+
+#include <polyblend/io/poly.h>
+#include <polyblend/verify_hierarchy.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+using namespace polyblend;
+using namespace polyblend_test;
+using Point = Epick::Point_2;
+using Hierarchy = Compatible_hierarchy_2<Epick_hierarchy_traits>;
+
+namespace {
+
+std::string read_error(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    read_poly(in, "s.poly");
+  } catch (const File_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Invalid_input construction_error(const std::vector<std::vector<Point>>& shapes) {
+  try {
+    Hierarchy h(shapes);
+  } catch (const Invalid_input& e) {
+    return e;
+  }
+  return Invalid_input(Invalid_input::npos, Invalid_input::npos, "accepted");
+}
+
+const std::vector<Point> square{Point(0, 0), Point(1, 0), Point(1, 1), Point(0, 1)};
+
+}  // namespace
+
+TEST(Poly_reader, ReadsWhatItWrites) {
+  const Polygon_2d p{{0.1, -2.5e-300}, {1e300, 3}, {-0.0, 1.0 / 3}};
+  std::stringstream text;
+  write_poly(text, p);
+  EXPECT_EQ(read_poly(text, "memory"), p);
+}
+
+TEST(Poly_reader, ErrorsNameTheFileTheLineAndTheExpectation) {
+  EXPECT_EQ(read_error(""), "s.poly:1: expected the vertex count, found an empty file");
+  EXPECT_EQ(read_error("3\n0 0\n1 0\n"), "s.poly:4: the file declares 3 vertices but ends after 2");
+  EXPECT_EQ(read_error("1000000000\n0 0\n"), "s.poly:3: the file declares 1000000000 vertices but ends after 1");
+  EXPECT_EQ(read_error("-3\n"), "s.poly:1: expected the vertex count (a non-negative integer), found '-3'");
+  EXPECT_EQ(read_error("3\n0 0\n1 x\n0 1\n"), "s.poly:3: expected a number for vertex 1, found 'x'");
+  EXPECT_EQ(read_error("3\n0 0\n1 nan\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'nan'");
+  EXPECT_EQ(read_error("3\n0 0\ninf 0\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'inf'");
+  EXPECT_EQ(read_error("3\n0 0\n1 0\n0 1\n7\n"), "s.poly:5: unexpected data '7' after the 3 declared vertices");
+  EXPECT_EQ(read_error(std::string("3\n0 0\x00\x01\n", 10)), "s.poly:2: binary data (a NUL byte)");
+  EXPECT_EQ(read_error("99999999999999999999\n"), "s.poly:1: vertex count '99999999999999999999' is too large");
+}
+
+TEST(Poly_reader, MissingFileIsNamed) {
+  try {
+    read_poly("no/such/file.poly");
+    FAIL();
+  } catch (const File_error& e) {
+    EXPECT_EQ(std::string(e.what()), "no/such/file.poly: cannot open the file for reading");
+  }
+}
+
+TEST(Validation, FewerThanThreeVertices) {
+  const Invalid_input e = construction_error({{Point(0, 0), Point(1, 0)}});
+  EXPECT_EQ(e.shape(), 0u);
+  EXPECT_EQ(e.reason(), "has 2 vertices; a polygon needs at least 3");
+}
+
+TEST(Validation, DifferentVertexCounts) {
+  const Invalid_input e = construction_error({square, {Point(0, 0), Point(1, 0), Point(0, 1)}});
+  EXPECT_EQ(e.shape(), 1u);
+  EXPECT_NE(e.reason().find("same count"), std::string::npos);
+}
+
+TEST(Validation, NonFiniteCoordinates) {
+  auto bad = square;
+  bad[2] = Point(std::numeric_limits<double>::quiet_NaN(), 1);
+  Invalid_input e = construction_error({square, bad});
+  EXPECT_EQ(e.shape(), 1u);
+  EXPECT_EQ(e.vertex(), 2u);
+  EXPECT_EQ(e.reason(), "has a non-finite coordinate");
+  bad[2] = Point(std::numeric_limits<double>::infinity(), 1);
+  EXPECT_EQ(construction_error({bad}).vertex(), 2u);
+}
+
+TEST(Validation, RepeatedVertices) {
+  const std::vector<Point> pinched{Point(0, 0), Point(2, 0), Point(1, 1), Point(2, 2), Point(0, 2), Point(1, 1)};
+  const Invalid_input e = construction_error({pinched});
+  EXPECT_EQ(e.vertex(), 5u);
+  EXPECT_EQ(e.reason(), "repeats vertex 2");
+}
+
+TEST(Validation, NonSimplePolygons) {
+  const std::vector<Point> bowtie{Point(0, 0), Point(1, 1), Point(1, 0), Point(0, 1)};
+  EXPECT_NE(construction_error({square, bowtie}).reason().find("not a simple polygon"), std::string::npos);
+  // Touching itself at a vertex: vertex 4 lies on the edge (0, 1).
+  const std::vector<Point> touching{Point(0, 0), Point(4, 0), Point(4, 4), Point(2, 4), Point(2, 0), Point(0, 4)};
+  EXPECT_NE(construction_error({touching}).reason().find("not a simple polygon"), std::string::npos);
+}
+
+TEST(Validation, ZeroArea) {
+  const Invalid_input e = construction_error({{Point(0, 0), Point(1, 1), Point(2, 2), Point(3, 3)}});
+  EXPECT_EQ(e.reason(), "has zero area: all its vertices are collinear");
+}
+
+TEST(Validation, NoShapes) { EXPECT_EQ(construction_error({}).reason(), "no shapes given"); }
+
+TEST(Validation, ClockwiseAndCounterClockwiseAreBothAccepted) {
+  std::vector<Point> cw(square.rbegin(), square.rend());
+  EXPECT_NO_THROW(Hierarchy({square, cw}));
+}
+
+namespace {
+
+double cgal_number(const std::string& token) {
+  const std::size_t slash = token.find('/');
+  return slash == std::string::npos ? std::stod(token)
+                                    : std::stod(token.substr(0, slash)) / std::stod(token.substr(slash + 1));
+}
+
+// CGAL's test files: "k" contours, each "n" then n points; the .dat files of
+// the Polygon package put CGAL's expected is_simple verdict before the count;
+// the .txt file has one contour without a contour count; the collinear-points
+// file holds bare points. Returns the first (outer) contour.
+std::vector<Point> cgal_outer_contour(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> tokens;
+  for (std::string t; in >> t;) tokens.push_back(t);
+  std::size_t at = 0, count = 0;
+  if (path.find("collinear_points") != std::string::npos) {
+    count = tokens.size() / 2;  // bare points
+  } else if (path.find(".txt") != std::string::npos) {
+    count = std::stoul(tokens[at++]);  // one contour, no contour count
+  } else {
+    at = 1;  // the contour count (or the Polygon package's flag)
+    count = std::stoul(tokens[at++]);
+  }
+  std::vector<Point> out;
+  for (std::size_t i = 0; i < count; ++i, at += 2) out.emplace_back(cgal_number(tokens[at]), cgal_number(tokens[at + 1]));
+  return out;
+}
+
+std::string outcome(const std::vector<Point>& polygon) {
+  try {
+    const Hierarchy h({polygon});
+    return verify_hierarchy(h) ? "valid" : "INVALID HIERARCHY";
+  } catch (const Invalid_input& e) {
+    return e.reason();
+  }
+}
+
+}  // namespace
+
+// CGAL's degenerate test polygons, a named regression corpus: each is either
+// refused for the reason it deserves or builds a hierarchy that verifies.
+TEST(Validation, CgalTestPolygons) {
+  const std::string dir = data_dir() + "/cgal/";
+  const std::string skeleton = "Straight_skeleton_2/test/Straight_skeleton_2/data/";
+  const std::string simplification = "Polyline_simplification_2/test/Polyline_simplification_2/data/";
+  const std::string polygon = "Polygon/test/Polygon/data/";
+  const std::vector<std::pair<std::string, std::string>> expected{
+      {skeleton + "AlmostClosed.poly", "valid"},
+      {skeleton + "consecutive_coincident_vertices_1.poly", "repeats vertex 0"},
+      {skeleton + "consecutive_coincident_vertices_3.poly", "repeats vertex"},
+      {skeleton + "degenerate3.poly", "valid"},
+      {skeleton + "double_edge_1.poly", "valid"},
+      {skeleton + "hole.poly", "valid"},
+      {skeleton + "near_degenerate_0.poly", "valid"},
+      {skeleton + "nearly_collinear.poly", "valid"},
+      {simplification + "hole.poly", "valid"},
+      {simplification + "p3.txt", "has 2 vertices; a polygon needs at least 3"},
+      {simplification + "single_reflex.polygons.cgal", "valid"},
+      {polygon + "simple6.dat", "valid"},
+      {polygon + "simple10.dat", "is not a simple polygon: two of its edges cross or touch"},
+      // Read as doubles, the edge (-3.92, -0.71)-(-1, 0.1) crosses the edge from
+      // (-5.196, 0.1) to (1, 0.09999999999999989), which runs just below y = 0.1.
+      {polygon + "polygon_cartesian_collinear_points.dat", "is not a simple polygon"},
+  };
+  for (const auto& [file, verdict] : expected) {
+    const std::string got = outcome(cgal_outer_contour(dir + file));
+    EXPECT_EQ(got.substr(0, verdict.size()), verdict) << file;
+  }
+}
