@@ -30,9 +30,12 @@ add_library(polyblend
   src/io/poly.cpp
   src/io/hierarchy_json.cpp
   src/io/svg.cpp
+  src/io/wkt.cpp
   src/Numeric_hierarchy.cpp
   src/Blender.cpp
   src/Turning_function_2.cpp
+  src/largest_turning_distance.cpp
+  src/resample.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC

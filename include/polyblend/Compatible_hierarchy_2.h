@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace polyblend {
@@ -22,13 +23,23 @@ namespace polyblend {
 struct Compatible_hierarchy_options {
   /// The size restriction of paper 5.2: before a removal, split the removed
   /// vertex's incident edges that are longer than the per-shape threshold.
-  bool size_restriction = false;
+  bool size_restriction = true;
   /// d_max, the largest turning-function distance between two input shapes,
-  /// used by the size restriction (N_T = N_alive (1 + d_max)).
-  double d_max = 0.0;
+  /// used by the size restriction (N_T = N_alive (1 + d_max)); computed from
+  /// the shapes when not given.
+  std::optional<double> d_max;
+  /// Shapes with more vertices than this are resampled by arc length to this
+  /// many for computing d_max, which costs O(m n log(m n)) per pair.
+  std::size_t d_max_resample_size = 1000;
   /// The most vertices the construction may create (size refinement and
   /// forced refinement together); 0 means 4 N + 1024 plus the size budget.
+  /// Size refinement on its own adds at most N d_max vertices (the size
+  /// budget), so that the hierarchy stays near the paper's predicted
+  /// N_T = N (1 + d_max) triangles and a split-remove cycle cannot run on.
   std::size_t max_created_vertices = 0;
+  /// Called at every step of the size restriction with the per-shape
+  /// thresholds l_s in force (diagnostics).
+  std::function<void(const std::vector<double>& thresholds)> size_thresholds_observer;
   /// Called now and then with the number of alive vertices (progress output).
   std::function<void(std::size_t alive, std::size_t input)> progress;
 };
@@ -41,6 +52,7 @@ struct Construction_statistics {
   std::size_t forced_refinement_vertices = 0;
   std::size_t rejected_insertions = 0;  ///< refinement points that failed the exact insertion test
   bool size_budget_exhausted = false;   ///< size refinement stopped at its budget
+  double d_max = 0.0;                   ///< the d_max the size restriction used
 };
 
 /// Compatible hierarchies of n >= 1 simple polygons with the same vertex
@@ -94,6 +106,10 @@ class Compatible_hierarchy_2 {
   std::vector<Polygon> points_;
   Construction_statistics statistics_;
 };
+
+/// The largest turning-function distance between two of `shapes` (0 for one
+/// shape), on copies resampled to `resample_size` vertices where larger.
+double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size);
 
 /// Throws Invalid_input unless every shape is a simple polygon with at least
 /// 3 vertices, finite coordinates, no repeated vertex and nonzero area, and

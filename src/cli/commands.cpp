@@ -1,15 +1,20 @@
 #include "commands.h"
 
+#include <polyblend/Blender.h>
 #include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/Turning_function_2.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
+#include <polyblend/io/wkt.h>
 #include <polyblend/verify_hierarchy.h>
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 namespace polyblend::cli {
@@ -69,6 +74,34 @@ void require_kernel(const std::string& kernel) {
     throw CLI::ValidationError("--kernel", "expected epick or epeck, found '" + kernel + "'");
 }
 
+// The construction settings shared by every command that builds hierarchies.
+struct Construction_flags {
+  bool no_size_restriction = false;
+  double d_max = -1;
+  std::size_t max_created = 0;
+
+  void add_to(CLI::App* sub) {
+    sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
+    sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)");
+  }
+  Compatible_hierarchy_options options() const {
+    Compatible_hierarchy_options o;
+    o.size_restriction = !no_size_restriction;
+    if (d_max >= 0) o.d_max = d_max;
+    o.max_created_vertices = max_created;
+    o.progress = progress_display("building");
+    return o;
+  }
+};
+
+template <class Traits>
+Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, const std::vector<Polygon_2d>& shapes,
+                                     const Construction_flags& flags) {
+  return naming_files(paths, [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
+}
+
 // ----- polyblend hierarchy ------------------------------------------------------
 
 struct Hierarchy_command {
@@ -76,25 +109,22 @@ struct Hierarchy_command {
   std::string output;
   std::string svg;
   std::string kernel = "epick";
-  std::size_t max_created = 0;
+  Construction_flags construction;
 
   template <class Traits>
   int run() const {
     const std::vector<Polygon_2d> shapes = read_shapes(inputs);
-    Compatible_hierarchy_options options;
-    options.max_created_vertices = max_created;
-    options.progress = progress_display("building");
     const auto start = std::chrono::steady_clock::now();
-    const Compatible_hierarchy_2<Traits> h = naming_files(
-        inputs, [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), options); });
+    const Compatible_hierarchy_2<Traits> h = build<Traits>(inputs, shapes, construction);
     const double seconds = seconds_since(start);
     write_hierarchy_json(output, to_document(h));
     if (!svg.empty()) write_levels_svg(svg, h.topology(), to_double_points(h));
     const Hierarchy_topology& t = h.topology();
     std::cout << "shapes " << h.shape_count() << ", vertices " << t.input_vertex_count() << ", triangles "
               << t.triangles().size() << ", levels " << t.level_count() << ", inserted vertices "
-              << t.inserted_vertex_count() << " (forced refinements " << h.statistics().forced_refinements << "), "
-              << std::fixed << std::setprecision(3) << seconds << " s\n";
+              << t.inserted_vertex_count() << " (size " << h.statistics().size_refinement_vertices << ", forced "
+              << h.statistics().forced_refinement_vertices << "), d_max " << std::setprecision(4)
+              << h.statistics().d_max << (h.statistics().size_budget_exhausted ? " (size budget spent)" : "") << ", " << std::fixed << std::setprecision(3) << seconds << " s\n";
     return success;
   }
 };
@@ -106,11 +136,30 @@ void add_hierarchy(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", cmd->output, "Hierarchy JSON to write")->required();
   sub->add_option("--svg", cmd->svg, "Also draw the levels and triangles as SVG");
   sub->add_option("--kernel", cmd->kernel, "epick (exact predicates, the default) or epeck (exact constructions too)");
-  sub->add_option("--max-created", cmd->max_created, "Cap on created vertices (default 4 N + 1024)");
+  cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] {
     require_kernel(cmd->kernel);
     exit_code = cmd->kernel == "epeck" ? cmd->run<Epeck_hierarchy_traits>() : cmd->run<Epick_hierarchy_traits>();
   });
+}
+
+// Why level 0 of a hierarchy file is not exactly the given shapes (empty when it is).
+std::string input_mismatch(const Hierarchy_document& doc, const std::vector<std::string>& paths,
+                           const std::vector<Polygon_2d>& shapes) {
+  if (shapes.size() != doc.points.size())
+    return "it has " + std::to_string(doc.points.size()) + " shapes, " + std::to_string(shapes.size()) + " given";
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    if (shapes[s].size() != doc.topology.input_vertex_count())
+      return paths[s] + " has " + std::to_string(shapes[s].size()) + " vertices, the hierarchy " +
+             std::to_string(doc.topology.input_vertex_count());
+    for (std::size_t v = 0; v < shapes[s].size(); ++v) {
+      const auto& xy = doc.points[s][v];
+      if (!xy[0].rational.empty() || !xy[1].rational.empty() || xy[0].value != shapes[s][v].x ||
+          xy[1].value != shapes[s][v].y)
+        return "shape " + std::to_string(s) + " differs from " + paths[s] + " at vertex " + std::to_string(v);
+    }
+  }
+  return "";
 }
 
 // ----- polyblend verify ----------------------------------------------------------
@@ -123,7 +172,13 @@ struct Verify_command {
   template <class Traits>
   int run(const Hierarchy_document& doc) const {
     const auto points = naming_files({hierarchy}, [&] { return points_of<Traits>(doc); });
-    if (!inputs.empty() && !matches_inputs(doc)) return failure;
+    if (!inputs.empty()) {
+      const std::string mismatch = input_mismatch(doc, inputs, read_shapes(inputs));
+      if (!mismatch.empty()) {
+        std::cout << hierarchy << ": invalid: " << mismatch << '\n';
+        return failure;
+      }
+    }
     const Verification_result result = verify_hierarchy<Traits>(doc.topology, points);
     if (!result) {
       std::cout << hierarchy << ": invalid: " << result.message() << '\n';
@@ -135,29 +190,6 @@ struct Verify_command {
     return success;
   }
 
-  // The hierarchy's level 0 must be exactly the given shapes.
-  bool matches_inputs(const Hierarchy_document& doc) const {
-    const std::vector<Polygon_2d> shapes = read_shapes(inputs);
-    if (shapes.size() != doc.points.size()) {
-      std::cout << hierarchy << ": invalid: it has " << doc.points.size() << " shapes, " << shapes.size() << " given\n";
-      return false;
-    }
-    for (std::size_t s = 0; s < shapes.size(); ++s) {
-      if (shapes[s].size() != doc.topology.input_vertex_count()) {
-        std::cout << hierarchy << ": invalid: " << inputs[s] << " has " << shapes[s].size()
-                  << " vertices, the hierarchy " << doc.topology.input_vertex_count() << '\n';
-        return false;
-      }
-      for (std::size_t v = 0; v < shapes[s].size(); ++v) {
-        const auto& xy = doc.points[s][v];
-        if (!xy[0].rational.empty() || !xy[1].rational.empty() || xy[0].value != shapes[s][v].x || xy[1].value != shapes[s][v].y) {
-          std::cout << hierarchy << ": invalid: shape " << s << " differs from " << inputs[s] << " at vertex " << v << '\n';
-          return false;
-        }
-      }
-    }
-    return true;
-  }
 };
 
 void add_verify(CLI::App& app, int& exit_code) {
@@ -174,11 +206,183 @@ void add_verify(CLI::App& app, int& exit_code) {
   });
 }
 
+// ----- polyblend blend -------------------------------------------------------------
+
+std::string extension_of(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  return dot == std::string::npos ? "" : path.substr(dot);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw File_error(path + ": cannot open the file for writing");
+  out << text;
+  if (!out.flush()) throw File_error(path + ": writing failed");
+}
+
+// The inputs faintly, the blend boldly.
+void write_blend_svg(const std::string& path, const std::vector<Polygon_2d>& inputs, const Polygon_2d& blended) {
+  Svg_canvas canvas(1, 1, 480);
+  std::vector<Polygon_2d> all = inputs;
+  all.push_back(blended);
+  canvas.fit(0, 0, all);
+  for (const Polygon_2d& input : inputs)
+    canvas.polygon(0, 0, input, "fill=\"none\" stroke=\"#9aa\" stroke-width=\"1\" stroke-dasharray=\"4 3\"");
+  canvas.polygon(0, 0, blended, "fill=\"#3b7dd8\" fill-opacity=\"0.35\" stroke=\"#123\" stroke-width=\"2\"");
+  canvas.save(path);
+}
+
+void write_polygon(const std::string& path, const Polygon_2d& polygon, const std::vector<Polygon_2d>& inputs) {
+  const std::string extension = extension_of(path);
+  if (extension == ".poly")
+    write_poly(path, polygon);
+  else if (extension == ".wkt")
+    write_text(path, to_wkt(polygon) + "\n");
+  else if (extension == ".svg")
+    write_blend_svg(path, inputs, polygon);
+  else
+    throw CLI::ValidationError("--output", "unknown output format '" + extension + "' (expected .poly, .wkt or .svg)");
+}
+
+struct Blend_command {
+  std::vector<std::string> inputs;
+  std::string hierarchy;
+  std::vector<double> weights;
+  bool scale = false;
+  std::string method = "hierarchical";
+  std::string output;
+  Construction_flags construction;
+
+  // The numeric hierarchy from the file (checked exactly first) or built.
+  Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes) const {
+    if (hierarchy.empty()) return make_numeric_hierarchy(build<Epick_hierarchy_traits>(inputs, shapes, construction));
+    const Hierarchy_document doc = read_hierarchy_json(hierarchy);
+    if (!inputs.empty()) {
+      const std::string mismatch = input_mismatch(doc, inputs, shapes);
+      if (!mismatch.empty()) throw File_error(hierarchy + ": does not belong to the given shapes: " + mismatch);
+    }
+    const Verification_result check =
+        doc.has_rational_coordinates()
+            ? verify_hierarchy<Epeck_hierarchy_traits>(doc.topology, points_of<Epeck_hierarchy_traits>(doc))
+            : verify_hierarchy<Epick_hierarchy_traits>(doc.topology, points_of<Epick_hierarchy_traits>(doc));
+    if (!check) throw File_error(hierarchy + ": not a valid hierarchy: " + check.message());
+    std::vector<Polygon_2d> points;
+    for (const auto& shape : doc.points) {
+      points.emplace_back();
+      for (const auto& xy : shape) points.back().push_back({xy[0].value, xy[1].value});
+    }
+    return Numeric_hierarchy(doc.topology, std::move(points));
+  }
+
+  int run() const {
+    if (inputs.empty() && hierarchy.empty()) throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
+    const std::vector<Polygon_2d> shapes = read_shapes(inputs);
+    const Numeric_hierarchy h = numeric_hierarchy(shapes);
+    std::vector<double> w = weights;
+    if (w.empty()) w.assign(h.shape_count(), 1.0);
+    Polygon_2d blended;
+    try {
+      blended = method == "linear" ? linear_blend(h, w) : blend(h, w, scale);
+    } catch (const Invalid_input& e) {
+      throw CLI::ValidationError("--weights", e.what());
+    }
+    std::vector<Polygon_2d> originals;
+    for (std::size_t s = 0; s < h.shape_count(); ++s)
+      originals.emplace_back(h.points(s).begin(), h.points(s).begin() + h.input_vertex_count());
+    write_polygon(output, blended, originals);
+    return success;
+  }
+};
+
+void add_blend(CLI::App& app, int& exit_code) {
+  auto cmd = std::make_shared<Blend_command>();
+  CLI::App* sub = app.add_subcommand("blend", "Blend corresponding shapes with one weight per shape");
+  sub->add_option("shapes", cmd->inputs, "Input shapes (.poly); optional with --hierarchy")->check(CLI::ExistingFile);
+  sub->add_option("--hierarchy", cmd->hierarchy, "Use this hierarchy JSON instead of building one")->check(CLI::ExistingFile);
+  sub->add_option("-w,--weights", cmd->weights, "One weight per shape, e.g. 0.5,0.3,0.2 (default: equal)")->delimiter(',');
+  sub->add_flag("--scale", cmd->scale, "Scale every triangle to its current edge (paper Eq. 2 with w_s = 1)");
+  sub->add_option("--method", cmd->method, "hierarchical (default) or linear (weighted vertex average)")
+      ->check(CLI::IsMember({"hierarchical", "linear"}));
+  sub->add_option("-o,--output", cmd->output, "Output: .poly, .wkt or .svg (the inputs faint, the blend bold)")->required();
+  cmd->construction.add_to(sub);
+  sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
+}
+
+// ----- polyblend distance and stats ------------------------------------------------
+
+void add_distance(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::vector<std::string> inputs;
+    bool details = false;
+  };
+  auto cmd = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("distance", "Turning-function distance of two shapes (Arkin et al. 1991)");
+  sub->add_option("shapes", cmd->inputs, "Two shapes (.poly)")->required()->expected(2)->check(CLI::ExistingFile);
+  sub->add_flag("--details", cmd->details, "Also print the optimal shift and rotation");
+  sub->callback([cmd, &exit_code] {
+    const std::vector<Polygon_2d> shapes = read_shapes(cmd->inputs);
+    const Turning_distance_result r = naming_files(cmd->inputs, [&] { return turning_function_distance_details(shapes[0], shapes[1]); });
+    std::cout << format_double(r.distance) << '\n';
+    if (cmd->details) std::cout << "shift " << format_double(r.shift) << "\nrotation " << format_double(r.rotation) << '\n';
+    exit_code = success;
+  });
+}
+
+std::string stem_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return name.substr(0, name.rfind('.'));
+}
+
+void add_stats(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::vector<std::string> inputs;
+    Construction_flags construction;
+  };
+  auto cmd = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("stats", "Levels, triangles and inserted vertices for a set and each pair (paper Table 1)");
+  sub->add_option("shapes", cmd->inputs, "Two or more shapes (.poly)")->required()->check(CLI::ExistingFile);
+  cmd->construction.add_to(sub);
+  sub->callback([cmd, &exit_code] {
+    if (cmd->inputs.size() < 2) throw CLI::ValidationError("shapes", "give at least two shapes");
+    const std::vector<Polygon_2d> shapes = read_shapes(cmd->inputs);
+    Construction_flags quiet = cmd->construction;
+    std::cout << std::left << std::setw(48) << "shapes" << std::right << std::setw(8) << "levels" << std::setw(11)
+              << "triangles" << std::setw(10) << "inserted" << std::setw(9) << "d_max" << '\n';
+    auto row = [&](const std::vector<std::size_t>& members) {
+      std::vector<std::string> paths;
+      std::vector<Polygon_2d> subset;
+      std::string label;
+      for (std::size_t m : members) {
+        paths.push_back(cmd->inputs[m]);
+        subset.push_back(shapes[m]);
+        label += (label.empty() ? "" : " + ") + stem_of(cmd->inputs[m]);
+      }
+      const auto h = build<Epick_hierarchy_traits>(paths, subset, quiet);
+      std::ostringstream d;
+      d << std::fixed << std::setprecision(3) << h.statistics().d_max;
+      std::cout << std::left << std::setw(48) << label << std::right << std::setw(8) << h.level_count() << std::setw(11)
+                << h.topology().triangles().size() << std::setw(10) << h.topology().inserted_vertex_count()
+                << std::setw(9) << d.str() << '\n';
+    };
+    std::vector<std::size_t> all(shapes.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    row(all);
+    if (shapes.size() > 2)
+      for (std::size_t a = 0; a < shapes.size(); ++a)
+        for (std::size_t b = a + 1; b < shapes.size(); ++b) row({a, b});
+    exit_code = success;
+  });
+}
+
 }  // namespace
 
 void add_commands(CLI::App& app, int& exit_code) {
   add_hierarchy(app, exit_code);
   add_verify(app, exit_code);
+  add_blend(app, exit_code);
+  add_distance(app, exit_code);
+  add_stats(app, exit_code);
 }
 
 }  // namespace polyblend::cli

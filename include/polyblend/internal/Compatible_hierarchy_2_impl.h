@@ -70,7 +70,14 @@ Compatible_hierarchy_2<Traits>::Compatible_hierarchy_2(std::vector<Polygon> shap
     : traits_(traits) {
   validate_shapes(shapes, traits_);
   const std::size_t n = shapes.front().size();
-  internal::Hierarchy_builder<Traits> builder(std::move(shapes), options, traits_);
+  Compatible_hierarchy_options effective = options;
+  if (effective.size_restriction && !effective.d_max) {
+    std::vector<Polygon_2d> copies(shapes.size());
+    for (std::size_t s = 0; s < shapes.size(); ++s)
+      for (const Point_2& p : shapes[s]) copies[s].push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+    effective.d_max = largest_turning_distance(copies, effective.d_max_resample_size);
+  }
+  internal::Hierarchy_builder<Traits> builder(std::move(shapes), effective, traits_);
   builder.run();
   topology_ = derive_topology(n, builder.take_events());
   points_ = builder.take_points();

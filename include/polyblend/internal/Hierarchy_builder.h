@@ -42,7 +42,9 @@ class Hierarchy_builder {
       shape_orientation_.push_back(signed_area(state_.points(s)) > 0 ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE);
       area_[s] = std::abs(signed_area(state_.points(s)));
     }
-    const double size_budget = options_.size_restriction ? input_count_ * (1.0 + std::max(0.0, options_.d_max)) : 0.0;
+    d_max_ = std::max(0.0, options_.d_max.value_or(0.0));
+    statistics_.d_max = options_.size_restriction ? d_max_ : 0.0;
+    const double size_budget = options_.size_restriction ? std::round(input_count_ * d_max_) : 0.0;
     size_budget_ = static_cast<std::size_t>(std::min(size_budget, 1e12));
     cap_ = options_.max_created_vertices ? options_.max_created_vertices : 4 * input_count_ + 1024 + size_budget_;
   }
@@ -263,12 +265,13 @@ class Hierarchy_builder {
   void update_thresholds() {
     const double alive = static_cast<double>(state_.ring().size());
     for (std::size_t s = 0; s < n_; ++s) {
-      const double triangle_area_target = area_[s] / (alive * (1.0 + options_.d_max));
+      const double triangle_area_target = area_[s] / (alive * (1.0 + d_max_));
       const double mean_angle = folded_angle_sum_[s] / alive;
       const double sine = std::sin(mean_angle);
       if (!(sine > 0) || !(triangle_area_target > 0)) continue;
       threshold_[s] = std::max(threshold_[s], std::sqrt(2 * triangle_area_target / sine));
     }
+    if (options_.size_thresholds_observer) options_.size_thresholds_observer(threshold_);
   }
 
   bool too_long(Vertex_id a) const {
@@ -384,6 +387,7 @@ class Hierarchy_builder {
   std::vector<double> area_;              // |area| of the alive polygon, per shape
   std::vector<double> folded_angle_sum_;  // sum of min(theta, 2 pi - theta), per shape
   std::vector<double> threshold_;         // l_s, never decreasing
+  double d_max_ = 0.0;
   std::size_t size_budget_ = 0;
   std::size_t cap_ = 0;
   Construction_statistics statistics_;

@@ -1,0 +1,21 @@
+// polyblend: blending many polygonal shapes through compatible hierarchies
+// of triangles. The umbrella header: every public package.
+#ifndef POLYBLEND_POLYBLEND_H
+#define POLYBLEND_POLYBLEND_H
+
+#include <polyblend/Blender.h>
+#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/Compatible_hierarchy_traits_2.h>
+#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/Invalid_input.h>
+#include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/Point_2d.h>
+#include <polyblend/Turning_function_2.h>
+#include <polyblend/io/hierarchy_json.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/io/svg.h>
+#include <polyblend/io/wkt.h>
+#include <polyblend/resample.h>
+#include <polyblend/verify_hierarchy.h>
+
+#endif

@@ -1,0 +1,183 @@
+// The command-line tool: exit codes 0 / 1 / 2 and messages that name the file.
+#include <polyblend/io/hierarchy_json.h>
+#include <polyblend/io/poly.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Outcome run(const std::string& arguments) {
+  const std::string command = std::string(POLYBLEND_CLI) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::size_t got = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, got);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+const std::string data = POLYBLEND_TEST_DATA_DIR;
+const std::string bird = data + "/sets/paper-bird-donkey-n200/mdi-bird.poly";
+const std::string donkey = data + "/sets/paper-bird-donkey-n200/mdi-donkey.poly";
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("polyblend_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name), std::ios::binary) << text;
+    return path(name);
+  }
+  std::filesystem::path dir_;
+};
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_F(Cli, HierarchyThenVerifySucceeds) {
+  const Outcome built = run("hierarchy " + bird + " " + donkey + " -o " + path("h.json") + " --svg " + path("h.svg"));
+  ASSERT_EQ(built.code, 0) << built.output;
+  EXPECT_TRUE(contains(built.output, "triangles"));
+  EXPECT_TRUE(std::filesystem::file_size(path("h.svg")) > 1000);
+  const Outcome verified = run("verify " + path("h.json") + " " + bird + " " + donkey);
+  EXPECT_EQ(verified.code, 0) << verified.output;
+  EXPECT_TRUE(contains(verified.output, "valid"));
+}
+
+TEST_F(Cli, ExactKernelHierarchyVerifies) {
+  ASSERT_EQ(run("hierarchy --kernel epeck " + bird + " " + donkey + " -o " + path("h.json")).code, 0);
+  EXPECT_EQ(run("verify " + path("h.json")).code, 0);
+}
+
+TEST_F(Cli, DamagedHierarchyFailsVerificationWithExitOne) {
+  ASSERT_EQ(run("hierarchy " + bird + " " + donkey + " -o " + path("h.json")).code, 0);
+  std::ifstream in(path("h.json"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string json = text.str();
+  const std::size_t at = json.find("\"parent\":");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = json.find('}', at);
+  json.replace(at, end - at, "\"parent\":0");  // the first triangle's parent: itself
+  write("bad.json", json);
+  const Outcome r = run("verify " + path("bad.json"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "invalid")) << r.output;
+  EXPECT_TRUE(contains(r.output, "triangle 0")) << r.output;
+}
+
+TEST_F(Cli, VerifyAgainstOtherShapesFails) {
+  ASSERT_EQ(run("hierarchy " + bird + " " + donkey + " -o " + path("h.json")).code, 0);
+  const Outcome r = run("verify " + path("h.json") + " " + donkey + " " + bird);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_TRUE(contains(r.output, "differs from")) << r.output;
+}
+
+TEST_F(Cli, BadInputNamesTheFileWithExitTwo) {
+  const std::string square = write("square.poly", "4\n0 0\n1 0\n1 1\n0 1\n");
+  const struct {
+    std::string file_text;
+    std::string expected;
+  } cases[] = {
+      {"", ":1: expected the vertex count, found an empty file"},
+      {"5\n0 0\n1 0\n", ":4: the file declares 5 vertices but ends after 2"},
+      {"4\n0 0\n1 1\n1 0\n0 1\n", ": is not a simple polygon"},
+      {"4\n0 0\n1 0\n1 0\n0 1\n", ": vertex 2: repeats vertex 1"},
+      {"3\n0 0\n1 x\n0 1\n", ":3: expected a number for vertex 1, found 'x'"},
+      {"4\n0 0\n1 0\n1 1\n0 1\n2 2\n", ":6: unexpected data '2' after the 4 declared vertices"},
+  };
+  int k = 0;
+  for (const auto& c : cases) {
+    const std::string bad = write("bad" + std::to_string(k++) + ".poly", c.file_text);
+    const Outcome r = run("hierarchy " + square + " " + bad + " -o " + path("h.json"));
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, bad + c.expected)) << r.output;
+  }
+  const std::string triangle = write("triangle.poly", "3\n0 0\n1 0\n0 1\n");
+  const Outcome counts = run("hierarchy " + square + " " + triangle + " -o " + path("h.json"));
+  EXPECT_EQ(counts.code, 2);
+  EXPECT_TRUE(contains(counts.output, triangle + ": has 3 vertices but shape 0 has 4")) << counts.output;
+}
+
+TEST_F(Cli, UnreadableHierarchyAndUsageErrorsGiveExitTwo) {
+  const Outcome garbage = run("verify " + write("g.json", "\x01\x02 not json"));
+  EXPECT_EQ(garbage.code, 2);
+  EXPECT_TRUE(contains(garbage.output, "g.json: not valid JSON")) << garbage.output;
+  EXPECT_EQ(run("verify " + path("missing.json")).code, 2);
+  EXPECT_EQ(run("hierarchy " + bird).code, 2);  // no -o
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("hierarchy --kernel nope " + bird + " -o " + path("h.json")).code, 2);
+  const Outcome unwritable = run("hierarchy " + bird + " " + donkey + " -o " + path("no/such/dir/h.json"));
+  EXPECT_EQ(unwritable.code, 2);
+  EXPECT_TRUE(contains(unwritable.output, "cannot open the file for writing")) << unwritable.output;
+}
+
+TEST_F(Cli, HelpExitsZero) {
+  const Outcome help = run("hierarchy --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_TRUE(contains(help.output, "--kernel"));
+  EXPECT_EQ(run("--help").code, 0);
+}
+
+TEST_F(Cli, BlendWritesTheInputVerticesInOrder) {
+  for (const char* extension : {".poly", ".wkt", ".svg"}) {
+    const Outcome r = run("blend " + bird + " " + donkey + " --weights 0.3,0.7 -o " + path(std::string("b") + extension));
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  EXPECT_EQ(polyblend::read_poly(path("b.poly")).size(), 200u);
+  std::ifstream wkt(path("b.wkt"));
+  std::string line;
+  std::getline(wkt, line);
+  EXPECT_EQ(line.rfind("POLYGON ((", 0), 0u);
+  // Weight (1, 0) reproduces the first shape; the file's hierarchy gives the same.
+  ASSERT_EQ(run("blend " + bird + " " + donkey + " -w 1,0 -o " + path("one.poly")).code, 0);
+  const polyblend::Polygon_2d one = polyblend::read_poly(path("one.poly")), original = polyblend::read_poly(bird);
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_NEAR(one[i].x, original[i].x, 1e-9 * 1000);
+  ASSERT_EQ(run("hierarchy " + bird + " " + donkey + " -o " + path("h.json")).code, 0);
+  ASSERT_EQ(run("blend --hierarchy " + path("h.json") + " -w 0.3,0.7 -o " + path("c.poly")).code, 0);
+  EXPECT_EQ(polyblend::read_poly(path("c.poly")), polyblend::read_poly(path("b.poly")));
+}
+
+TEST_F(Cli, BlendRefusesBadWeights) {
+  Outcome r = run("blend " + bird + " " + donkey + " -w 1,-1 -o " + path("b.poly"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "negative")) << r.output;
+  r = run("blend " + bird + " " + donkey + " -w 1,2,3 -o " + path("b.poly"));
+  EXPECT_EQ(r.code, 2);
+  r = run("blend " + bird + " " + donkey + " -o " + path("b.txt"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "unknown output format")) << r.output;
+}
+
+TEST_F(Cli, DistanceAndStats) {
+  const Outcome same = run("distance " + bird + " " + bird);
+  ASSERT_EQ(same.code, 0);
+  EXPECT_NEAR(std::stod(same.output), 0.0, 1e-9);
+  const Outcome details = run("distance " + bird + " " + donkey + " --details");
+  ASSERT_EQ(details.code, 0);
+  EXPECT_GT(std::stod(details.output), 0.1);
+  EXPECT_TRUE(contains(details.output, "shift ") && contains(details.output, "rotation "));
+  const std::string set = data + "/sets/paper-dog-duck-turkey-n250/";
+  const Outcome stats = run("stats " + set + "mdi-dog-side.poly " + set + "mdi-duck.poly " + set + "mdi-turkey.poly");
+  ASSERT_EQ(stats.code, 0) << stats.output;
+  EXPECT_TRUE(contains(stats.output, "mdi-dog-side + mdi-duck + mdi-turkey"));
+  EXPECT_TRUE(contains(stats.output, "mdi-duck + mdi-turkey"));
+}

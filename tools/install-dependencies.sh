@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages polyblend needs to build and test.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+sudo_if_needed apt-get update -qq
+sudo_if_needed apt-get install -y -qq --no-install-recommends \
+  cmake make g++ ccache \
+  libcgal-dev libboost-dev libgmp-dev libmpfr-dev \
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
