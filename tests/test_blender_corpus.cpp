@@ -188,6 +188,13 @@ TEST_P(Corpus_set, TenWeightMixesGiveFiniteOutput) {
   const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
   const std::size_t n = h.shape_count();
   Blender blender(h);
+  // The share of simple outputs is measured (exactly, on the doubles), not
+  // asserted: without repair the method promises no simplicity.
+  auto simple = [](const Polygon_2d& p) {
+    const auto points = polyblend_test::to_kernel<polyblend_test::Epick>(p);
+    return CGAL::is_simple_2(points.begin(), points.end(), polyblend_test::Epick());
+  };
+  int simple_hierarchical = 0, simple_linear = 0;
   for (int mix = 0; mix < 10; ++mix) {
     // Mixes from one dominant shape to even weights, with and without scaling.
     std::vector<double> w(n);
@@ -197,7 +204,11 @@ TEST_P(Corpus_set, TenWeightMixesGiveFiniteOutput) {
     EXPECT_TRUE(std::all_of(out.begin(), out.end(),
                             [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
         << "mix " << mix;
+    simple_hierarchical += simple(out);
+    simple_linear += simple(linear_blend(h, w));
   }
+  std::printf("[ info     ] %s: simple outputs of 10 mixes: hierarchical %d, linear %d\n", GetParam().c_str(),
+              simple_hierarchical, simple_linear);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, Corpus_set, ::testing::ValuesIn(polyblend_test::corpus_sets()),

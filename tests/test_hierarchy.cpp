@@ -55,6 +55,13 @@ bool clearly_smaller(const std::vector<double>& a, const std::vector<double>& b)
   return false;
 }
 
+// The selection and forced-refinement cases are about removals alone.
+Compatible_hierarchy_options without_size_restriction() {
+  Compatible_hierarchy_options options;
+  options.size_restriction = false;
+  return options;
+}
+
 void expect_structure(const Hierarchy& h) {
   const Hierarchy_topology& t = h.topology();
   std::size_t removals = 0;
@@ -115,7 +122,7 @@ TEST(Construction, FirstRemovalHasTheSmallestAngleVector) {
   CGAL::Random random(3);
   for (int round = 0; round < 200; ++round) {
     const auto set = random_set<Epick>(2 + round % 3, 6 + round % 12, random);
-    const Hierarchy h(set);
+    const Hierarchy h(set, without_size_restriction());
     const Vertex_id first = h.topology().events().front().vertex;
     ASSERT_EQ(h.topology().events().front().kind, Hierarchy_event::Kind::remove);
     const auto chosen = reference_angle_vector(set, first);
@@ -147,7 +154,7 @@ TEST(Construction, ForcedRefinementCutsACorner) {
        Point(-77.808549907058477, -97.589240502566099), Point(92.491869814693928, -54.279461596161127),
        Point(38.998830039054155, 79.864653013646603), Point(-40.613286290317774, 50.184518937021494),
        Point(-14.684025757014751, 29.338343814015388)}};
-  const Hierarchy h(set);
+  const Hierarchy h(set, without_size_restriction());
   ASSERT_GE(h.statistics().forced_refinements, 1u);
   const auto& events = h.topology().events();
   const auto first_insert = std::find_if(events.begin(), events.end(),
@@ -254,8 +261,8 @@ TEST(Construction, CapOnCreatedVerticesGivesAClearError) {
   CGAL::Random random(9);
   for (int round = 0; round < 400; ++round) {
     const auto set = random_set<Epick>(3, 8 + round % 10, random);
-    Compatible_hierarchy_options options;
-    if (Hierarchy(set).statistics().forced_refinements == 0) continue;
+    Compatible_hierarchy_options options = without_size_restriction();
+    if (Hierarchy(set, options).statistics().forced_refinements == 0) continue;
     options.max_created_vertices = 1;
     try {
       Hierarchy h(set, options);

@@ -65,7 +65,10 @@ TEST(Verify, MovedPointIsCaught) {
     ASSERT_FALSE(r);
     EXPECT_TRUE(mentions(r, "removing vertex")) << r.message();
     EXPECT_EQ(r.shape, 1u);
-    EXPECT_LE(r.event, k);
+    std::size_t removal_of_k = 0;  // the event that created triangle k
+    for (std::size_t removals = 0;; ++removal_of_k)
+      if (t.events()[removal_of_k].kind == Hierarchy_event::Kind::remove && removals++ == k) break;
+    EXPECT_LE(r.event, removal_of_k);
     return;
   }
   FAIL() << "no suitable triangle";
