@@ -1,5 +1,7 @@
 // Tests of Numeric_hierarchy, the triangle blend, Blender and linear_blend on
 // hierarchies written by hand or by a simple removal pattern.
+#include "test_geometry.h"
+
 #include <polyblend/Blender.h>
 #include <polyblend/Hierarchy_topology.h>
 #include <polyblend/Invalid_input.h>
@@ -36,14 +38,12 @@ void* operator new(std::size_t size) {
 namespace {
 
 using namespace polyblend;
+using namespace polyblend_test;
 using internal::pi;
 
 // ---- geometry helpers -------------------------------------------------------
 
-Point_2d rotated(const Point_2d& p, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * p.x - s * p.y, s * p.x + c * p.y};
-}
+Point_2d rotated(const Point_2d& p, double angle) { return polyblend_test::rotated(p, {0, 0}, angle); }
 
 // The polygon scaled, then rotated about the origin, then shifted.
 Polygon_2d transformed(const Polygon_2d& polygon, double angle, double scale, const Point_2d& shift) {
@@ -55,8 +55,6 @@ Polygon_2d transformed(const Polygon_2d& polygon, double angle, double scale, co
   return out;
 }
 
-double distance(const Point_2d& a, const Point_2d& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
 double diameter(const Polygon_2d& polygon) {
   double d = 0;
   for (const Point_2d& a : polygon)
@@ -64,40 +62,6 @@ double diameter(const Polygon_2d& polygon) {
   return d;
 }
 
-double signed_area(const Polygon_2d& polygon) {
-  double twice = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Point_2d &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
-    twice += a.x * b.y - a.y * b.x;
-  }
-  return 0.5 * twice;
-}
-
-Point_2d centroid(const Polygon_2d& polygon) {
-  Point_2d c;
-  for (const Point_2d& p : polygon) {
-    c.x += p.x / polygon.size();
-    c.y += p.y / polygon.size();
-  }
-  return c;
-}
-
-// The largest distance of corresponding vertices once the vertex centroids coincide.
-double distance_up_to_translation(const Polygon_2d& a, const Polygon_2d& b) {
-  EXPECT_EQ(a.size(), b.size());
-  const Point_2d ca = centroid(a), cb = centroid(b);
-  double d = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
-    d = std::max(d, distance({a[i].x - ca.x, a[i].y - ca.y}, {b[i].x - cb.x, b[i].y - cb.y}));
-  return d;
-}
-
-double max_distance(const Polygon_2d& a, const Polygon_2d& b) {
-  EXPECT_EQ(a.size(), b.size());
-  double d = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, distance(a[i], b[i]));
-  return d;
-}
 
 bool all_finite(const Polygon_2d& polygon) {
   return std::all_of(polygon.begin(), polygon.end(),

@@ -1,5 +1,6 @@
 // Blends of hierarchies made by the construction: the corpus sets, an
 // articulated arm, a corpus shape under rigid motion.
+#include "test_geometry.h"
 #include "test_support.h"
 
 #include <polyblend/Blender.h>
@@ -20,6 +21,7 @@ namespace {
 
 using namespace polyblend;
 using polyblend_test::Epick;
+using namespace polyblend_test;
 
 constexpr double pi = 3.14159265358979323846;
 using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
@@ -53,45 +55,6 @@ double extent(const Polygon_2d& polygon) {
     y1 = std::max(y1, p.y);
   }
   return std::max(x1 - x0, y1 - y0);
-}
-
-double distance(const Point_2d& a, const Point_2d& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
-double max_distance(const Polygon_2d& a, const Polygon_2d& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, distance(a[i], b[i]));
-  return d;
-}
-
-Point_2d rotated(const Point_2d& p, const Point_2d& centre, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle), x = p.x - centre.x, y = p.y - centre.y;
-  return {centre.x + c * x - s * y, centre.y + s * x + c * y};
-}
-
-double signed_area(const Polygon_2d& polygon) {
-  double twice = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Point_2d &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
-    twice += a.x * b.y - a.y * b.x;
-  }
-  return 0.5 * twice;
-}
-
-Point_2d centroid(const Polygon_2d& polygon) {
-  Point_2d c;
-  for (const Point_2d& p : polygon) {
-    c.x += p.x / polygon.size();
-    c.y += p.y / polygon.size();
-  }
-  return c;
-}
-
-double distance_up_to_translation(const Polygon_2d& a, const Polygon_2d& b) {
-  const Point_2d ca = centroid(a), cb = centroid(b);
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    d = std::max(d, distance({a[i].x - ca.x, a[i].y - ca.y}, {b[i].x - cb.x, b[i].y - cb.y}));
-  return d;
 }
 
 Polygon_2d input_points(const Numeric_hierarchy& h, std::size_t s) {
