@@ -1,3 +1,7 @@
 add_executable(polyblend_bench bench_main.cpp bench_blend.cpp bench_turning_function.cpp)
 target_link_libraries(polyblend_bench PRIVATE polyblend::polyblend benchmark::benchmark)
 target_compile_definitions(polyblend_bench PRIVATE POLYBLEND_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+# A measurement, not a benchmark: d_max on resampled copies (doc/performance.md).
+add_executable(dmax_resampling dmax_resampling.cpp)
+target_link_libraries(dmax_resampling PRIVATE polyblend::polyblend)

@@ -3,13 +3,39 @@
 #include <polyblend/resample.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace polyblend {
 
+namespace {
+
+// The turning function assumes a total turn of +-2 pi; a resampled copy of a
+// wiggly outline can cross itself or fold back (a turn of nearly pi whose
+// sign is a matter of rounding), and then its turning function says nothing
+// about the shape.
+bool turns_once(const Polygon_2d& p) {
+  double total = 0;
+  for (std::size_t i = 0, n = p.size(); i < n; ++i) {
+    const Point_2d &a = p[(i + n - 1) % n], &b = p[i], &c = p[(i + 1) % n];
+    const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+    total += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  }
+  return std::abs(std::abs(total) - 2 * M_PI) < 1e-6;
+}
+
+// The copy the distance is computed on: the shape, or its resampling when
+// the shape is larger than `size` and the resampling still turns once.
+Polygon_2d measured_copy(const Polygon_2d& shape, std::size_t size) {
+  if (shape.size() <= size) return shape;
+  Polygon_2d copy = resample_by_arc_length(shape, size);
+  return turns_once(copy) ? copy : shape;
+}
+
+}  // namespace
+
 double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size) {
   std::vector<Polygon_2d> copies;
-  for (const Polygon_2d& shape : shapes)
-    copies.push_back(shape.size() > resample_size ? resample_by_arc_length(shape, resample_size) : shape);
+  for (const Polygon_2d& shape : shapes) copies.push_back(measured_copy(shape, resample_size));
   double largest = 0.0;
   for (std::size_t a = 0; a < copies.size(); ++a)
     for (std::size_t b = a + 1; b < copies.size(); ++b)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 using namespace polyblend;
@@ -226,6 +227,7 @@ TEST(Construction, RandomSetsOfTwoToFourShapes) {
     ASSERT_TRUE(r) << "round " << round << ": " << r.message();
   }
   EXPECT_GT(forced, 0u);  // the sets exercise the forced refinement
+  std::printf("[ info     ] forced refinement in %zu of 300 random sets\n", forced);
 }
 
 class Corpus : public ::testing::TestWithParam<std::string> {};

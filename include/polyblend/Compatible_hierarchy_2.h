@@ -29,8 +29,9 @@ struct Compatible_hierarchy_options {
   /// the shapes when not given.
   std::optional<double> d_max;
   /// Shapes with more vertices than this are resampled by arc length to this
-  /// many for computing d_max, which costs O(m n log(m n)) per pair.
-  std::size_t d_max_resample_size = 1000;
+  /// many for computing d_max, which costs O(m n log(m n)) per pair; a
+  /// resampled copy that folds back (its total turn is not 2 pi) is not used.
+  std::size_t d_max_resample_size = 4000;
   /// The most vertices the construction may create (size refinement and
   /// forced refinement together); 0 means 4 N + 1024 plus the size budget.
   /// Size refinement on its own adds at most N d_max vertices (the size
