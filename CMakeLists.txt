@@ -41,7 +41,8 @@ add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE nlohmann_json::nlohmann_json)
+# nlohmann-json is header-only and used in src/ only: nothing of it is exported.
+target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(polyblend PRIVATE -Wall -Wextra)
 
 add_executable(polyblend_cli
@@ -51,6 +52,23 @@ add_executable(polyblend_cli
 set_target_properties(polyblend_cli PROPERTIES OUTPUT_NAME polyblend)
 target_link_libraries(polyblend_cli PRIVATE polyblend CLI11::CLI11)
 target_compile_options(polyblend_cli PRIVATE -Wall -Wextra)
+
+# Installation: headers, library, CLI and the CMake package
+# (find_package(polyblend CONFIG) gives polyblend::polyblend).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS polyblend EXPORT polyblendTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS polyblend_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/polyblend DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(POLYBLEND_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/polyblend)
+install(EXPORT polyblendTargets NAMESPACE polyblend:: DESTINATION ${POLYBLEND_CMAKE_DIR})
+configure_package_config_file(cmake/polyblendConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/polyblendConfig.cmake
+  INSTALL_DESTINATION ${POLYBLEND_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/polyblendConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/polyblendConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/polyblendConfigVersion.cmake
+  DESTINATION ${POLYBLEND_CMAKE_DIR})
 
 if(POLYBLEND_BUILD_TESTS)
   enable_testing()

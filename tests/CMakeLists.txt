@@ -21,3 +21,8 @@ polyblend_test(test_cli test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE POLYBLEND_CLI="$<TARGET_FILE:polyblend_cli>")
 add_dependencies(test_cli polyblend_cli)
 polyblend_test(test_size_restriction test_size_restriction.cpp)
+
+# The installed package works for an outside project.
+add_test(NAME installed_package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)

@@ -103,6 +103,8 @@ TEST_F(Cli, BadInputNamesTheFileWithExitTwo) {
       {"4\n0 0\n1 0\n1 0\n0 1\n", ": vertex 2: repeats vertex 1"},
       {"3\n0 0\n1 x\n0 1\n", ":3: expected a number for vertex 1, found 'x'"},
       {"4\n0 0\n1 0\n1 1\n0 1\n2 2\n", ":6: unexpected data '2' after the 4 declared vertices"},
+      {"4\n0 0\n1 nan\n1 1\n0 1\n", ":3: vertex 1 has a non-finite coordinate 'nan'"},
+      {"4\n0 0\n1 1\n2 2\n3 3\n", ": has zero area: all its vertices are collinear"},
   };
   int k = 0;
   for (const auto& c : cases) {
@@ -115,6 +117,10 @@ TEST_F(Cli, BadInputNamesTheFileWithExitTwo) {
   const Outcome counts = run("hierarchy " + square + " " + triangle + " -o " + path("h.json"));
   EXPECT_EQ(counts.code, 2);
   EXPECT_TRUE(contains(counts.output, triangle + ": has 3 vertices but shape 0 has 4")) << counts.output;
+  const std::string segment = write("segment.poly", "2\n0 0\n1 0\n");
+  const Outcome two = run("hierarchy " + segment + " -o " + path("h.json"));
+  EXPECT_EQ(two.code, 2);
+  EXPECT_TRUE(contains(two.output, segment + ": has 2 vertices; a polygon needs at least 3")) << two.output;
 }
 
 TEST_F(Cli, UnreadableHierarchyAndUsageErrorsGiveExitTwo) {

@@ -1,0 +1,7 @@
+# An outside project using the installed polyblend package.
+cmake_minimum_required(VERSION 3.20)
+project(polyblend_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(polyblend 0.1 CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE polyblend::polyblend)
