@@ -20,6 +20,8 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # The library: the exact construction world (CGAL) and the numeric blend
 # world share one target; the default kernels are instantiated once here.
@@ -31,18 +33,25 @@ add_library(polyblend
   src/io/hierarchy_json.cpp
   src/io/svg.cpp
   src/io/wkt.cpp
+  src/io/png.cpp
+  src/io/text_file.cpp
   src/Numeric_hierarchy.cpp
   src/Blender.cpp
   src/Turning_function_2.cpp
   src/largest_turning_distance.cpp
   src/resample.cpp
+  src/Weight_field.cpp
+  src/io/blend_spec.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 # nlohmann-json is header-only and used in src/ only: nothing of it is exported.
-target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  $<BUILD_INTERFACE:PkgConfig::CAIRO>)
+# A static library's private dependencies are linked by its users too.
+target_link_libraries(polyblend INTERFACE $<INSTALL_INTERFACE:cairo>)
 target_compile_options(polyblend PRIVATE -Wall -Wextra)
 
 add_executable(polyblend_cli

@@ -16,6 +16,7 @@ namespace bench {
 
 void blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+void morph_frame(benchmark::State&, const Numeric_hierarchy&);
 
 namespace {
 
@@ -62,6 +63,8 @@ void register_corpus_benchmarks() {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_linear_blend/" + name).c_str(), linear_blend_frame, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_morph_frame/" + name).c_str(), morph_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
   }
 }

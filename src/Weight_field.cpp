@@ -60,9 +60,9 @@ std::optional<Rule_violation> check_partition(const std::vector<Vertex_group>& g
 std::optional<Rule_violation> check_weights(const double* weights, std::size_t count, std::size_t expected) {
   constexpr std::size_t npos = Rule_violation::npos;
   if (count != expected)
-    return Rule_violation{npos, npos,
-                          "expected " + std::to_string(expected) + " weights (one per shape), found " +
-                              std::to_string(count)};
+    return Rule_violation{
+        npos, npos,
+        "expected " + std::to_string(expected) + " weights (one per shape), found " + std::to_string(count)};
   double sum = 0.0;
   for (std::size_t s = 0; s < count; ++s) {
     if (!std::isfinite(weights[s]))
@@ -112,7 +112,8 @@ using internal::Rule_violation;
 [[noreturn]] void refuse(const Rule_violation& v, const std::string& context, const char* item_kind = nullptr) {
   std::string where = context;
   if (v.group != npos) where += (where.empty() ? "" : ", ") + std::string("group ") + std::to_string(v.group);
-  if (item_kind && v.item != npos) where += (where.empty() ? "" : ", ") + std::string(item_kind) + " " + std::to_string(v.item);
+  if (item_kind && v.item != npos)
+    where += (where.empty() ? "" : ", ") + std::string(item_kind) + " " + std::to_string(v.item);
   const std::size_t shape = item_kind ? npos : v.item;
   throw Invalid_input(shape, npos, where.empty() ? v.reason : where + ": " + v.reason);
 }
@@ -194,8 +195,8 @@ void Weight_track::evaluate(double time, double* out) const {
     return;
   }
   // keys_[k].time <= time < keys_[k + 1].time
-  const auto next = std::upper_bound(keys_.begin(), keys_.end(), time,
-                                     [](double t, const Weight_key& key) { return t < key.time; });
+  const auto next =
+      std::upper_bound(keys_.begin(), keys_.end(), time, [](double t, const Weight_key& key) { return t < key.time; });
   const std::size_t k = static_cast<std::size_t>(next - keys_.begin()) - 1;
   const Weight_key &a = keys_[k], &b = keys_[k + 1];
   const double h = b.time - a.time, s = (time - a.time) / h;
@@ -233,8 +234,8 @@ Group_weights::Group_weights(const std::vector<std::vector<double>>& rows)
 
 void Group_weights::check_group(std::size_t group) const {
   if (group >= group_count_)
-    throw Invalid_input(npos, npos, "group " + std::to_string(group) + " does not exist (" +
-                                        std::to_string(group_count_) + " groups)");
+    throw Invalid_input(
+        npos, npos, "group " + std::to_string(group) + " does not exist (" + std::to_string(group_count_) + " groups)");
 }
 
 void Group_weights::assign(std::size_t group, const std::vector<double>& weights) {
@@ -256,9 +257,9 @@ void Group_weights::assign(std::size_t group, const Weight_track& track, double 
 
 void Group_weights::assign(const std::vector<Weight_track>& tracks, double time) {
   if (tracks.size() != group_count_)
-    throw Invalid_input(npos, npos,
-                        "expected " + std::to_string(group_count_) + " tracks (one per group), got " +
-                            std::to_string(tracks.size()));
+    throw Invalid_input(
+        npos, npos,
+        "expected " + std::to_string(group_count_) + " tracks (one per group), got " + std::to_string(tracks.size()));
   for (std::size_t g = 0; g < group_count_; ++g) assign(g, tracks[g], time);
 }
 
@@ -280,7 +281,6 @@ Weight_field::Weight_field(const Hierarchy_topology& topology, const std::vector
   if (auto reason = internal::check_sigma(sigma)) throw Invalid_input(npos, npos, *reason);
   if (auto reason = internal::check_epsilon(epsilon)) throw Invalid_input(npos, npos, *reason);
   if (triangle_count_ == 0) throw Invalid_input(npos, npos, "the hierarchy has no triangle");
-  if (groups.empty()) throw Invalid_input(npos, npos, "no group");
   if (auto v = internal::check_partition(groups, topology.input_vertex_count())) refuse(*v, "", "range");
   assign_vertex_groups(topology, groups);
   compute_depths(topology);
@@ -304,9 +304,7 @@ namespace {
 // common edge, each neighbour once, ascending.
 void build_link_graph(const std::vector<Hierarchy_triangle>& triangles, std::vector<std::size_t>& first,
                       std::vector<std::size_t>& neighbour) {
-  auto key = [](Vertex_id a, Vertex_id b) {
-    return static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b);
-  };
+  auto key = [](Vertex_id a, Vertex_id b) { return static_cast<std::uint64_t>(std::min(a, b)) << 32 | std::max(a, b); };
   std::vector<std::pair<std::uint64_t, std::size_t>> edges;
   edges.reserve(3 * triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) {
@@ -411,12 +409,14 @@ void Weight_field::mix(const Group_weights& weights, Triangle_weights& out) cons
   const std::size_t n = weights.shape_count();
   out.shape.resize(triangle_count_ * n);
   out.scaling.assign(scaling_.begin(), scaling_.end());
+  // Every triangle holds at least one group; the first one sets the row.
   const Group_information* info = information_.data();
   for (std::size_t t = 0; t < triangle_count_; ++t) {
     double* row = out.shape.data() + t * n;
-    std::fill(row, row + n, 0.0);
-    for (const Group_information* end = information_.data() + information_first_[t + 1]; info != end; ++info) {
-      const double* w = weights.row(info->group);
+    const double* w = weights.row(info->group);
+    for (std::size_t s = 0; s < n; ++s) row[s] = info->share * w[s];
+    for (const Group_information* end = information_.data() + information_first_[t + 1]; ++info != end;) {
+      w = weights.row(info->group);
       for (std::size_t s = 0; s < n; ++s) row[s] += info->share * w[s];
     }
   }

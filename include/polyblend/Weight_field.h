@@ -23,9 +23,10 @@ constexpr double default_weight_epsilon = 1e-4;
 
 /// The input vertex ids `first..last`, both included.
 struct Vertex_range {
-  Vertex_id first = 0;
-  Vertex_id last = 0;
+  Vertex_id first = 0;  ///< the first vertex id of the range
+  Vertex_id last = 0;   ///< the last vertex id of the range, >= first
 
+  /// Field-by-field equality.
   friend bool operator==(const Vertex_range& a, const Vertex_range& b) {
     return a.first == b.first && a.last == b.last;
   }
@@ -49,6 +50,7 @@ struct Weight_key {
   double time = 0.0;            ///< in [0, 1]
   std::vector<double> weights;  ///< one per shape, >= 0, positive sum
 
+  /// Field-by-field equality.
   friend bool operator==(const Weight_key& a, const Weight_key& b) {
     return a.time == b.time && a.weights == b.weights;
   }
@@ -69,7 +71,9 @@ class Weight_track {
 
   /// The number of weights per key.
   std::size_t shape_count() const noexcept { return keys_.front().weights.size(); }
+  /// The keys, in time order.
   const std::vector<Weight_key>& keys() const noexcept { return keys_; }
+  /// How the track moves between its keys.
   Interpolation interpolation() const noexcept { return interpolation_; }
 
   /// The weights at `time` (not normalised) into `out[0 .. shape_count())`:
@@ -92,13 +96,16 @@ class Weight_track {
 /// rows are validated and normalised when set (each divided by its sum).
 class Group_weights {
  public:
-  /// Every group with equal weights 1 / `shape_count`.
+  /// Every group with equal weights 1 / `shape_count`. Throws Invalid_input
+  /// for no group or no shape.
   Group_weights(std::size_t group_count, std::size_t shape_count);
   /// One row per group, each validated and normalised. Throws Invalid_input
   /// for no row, rows of different lengths or refused weights.
   explicit Group_weights(const std::vector<std::vector<double>>& rows);
 
+  /// The number of groups (rows).
   std::size_t group_count() const noexcept { return group_count_; }
+  /// The number of shapes (weights per row).
   std::size_t shape_count() const noexcept { return shape_count_; }
   /// The normalised weights of `group`, shape_count() of them.
   const double* row(std::size_t group) const { return rows_.data() + group * shape_count_; }
@@ -131,10 +138,15 @@ struct Group_information {
 /// The information of one triangle, ordered by group.
 class Information_list {
  public:
+  /// The pieces in [first, last).
   Information_list(const Group_information* first, const Group_information* last) : first_(first), last_(last) {}
+  /// The first piece.
   const Group_information* begin() const noexcept { return first_; }
+  /// Past the last piece.
   const Group_information* end() const noexcept { return last_; }
+  /// The number of groups the triangle holds, at least 1.
   std::size_t size() const noexcept { return static_cast<std::size_t>(last_ - first_); }
+  /// The piece `i`.
   const Group_information& operator[](std::size_t i) const { return first_[i]; }
 
  private:
@@ -170,14 +182,19 @@ class Weight_field {
   Weight_field(const Hierarchy_topology& topology, const std::vector<Vertex_group>& groups, double sigma,
                double epsilon = default_weight_epsilon);
 
+  /// The number of groups G.
   std::size_t group_count() const noexcept { return group_count_; }
+  /// The number of triangles T of the hierarchy, the root included.
   std::size_t triangle_count() const noexcept { return triangle_count_; }
+  /// The blending coefficient of exp(-d^2 / sigma).
   double sigma() const noexcept { return sigma_; }
+  /// The cut-off of the information weights.
   double epsilon() const noexcept { return epsilon_; }
 
   /// The group of vertex `v` (input or inserted), `no_group` for an inserted
   /// vertex whose neighbours at insertion had different groups.
   std::size_t group_of(Vertex_id v) const { return vertex_group_[v]; }
+  /// The group of a vertex that has none.
   static constexpr std::size_t no_group = static_cast<std::size_t>(-1);
 
   /// The link-graph neighbours of topology triangle `t`, ascending.
@@ -210,13 +227,13 @@ class Weight_field {
   std::size_t triangle_count_;
   double sigma_;
   double epsilon_;
-  std::vector<std::size_t> vertex_group_;        // per vertex id
-  std::vector<std::size_t> neighbour_first_;     // link graph, compressed rows
+  std::vector<std::size_t> vertex_group_;     // per vertex id
+  std::vector<std::size_t> neighbour_first_;  // link graph, compressed rows
   std::vector<std::size_t> neighbour_;
-  std::vector<std::uint32_t> depth_;             // [g * T + t]
-  std::vector<std::size_t> information_first_;   // compressed rows per triangle
+  std::vector<std::uint32_t> depth_;            // [g * T + t]
+  std::vector<std::size_t> information_first_;  // compressed rows per triangle
   std::vector<Group_information> information_;
-  std::vector<double> scaling_;                  // per triangle
+  std::vector<double> scaling_;  // per triangle
 };
 
 }  // namespace polyblend

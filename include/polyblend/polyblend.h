@@ -11,9 +11,13 @@
 #include <polyblend/Numeric_hierarchy.h>
 #include <polyblend/Point_2d.h>
 #include <polyblend/Turning_function_2.h>
+#include <polyblend/Weight_field.h>
+#include <polyblend/io/blend_spec.h>
 #include <polyblend/io/hierarchy_json.h>
+#include <polyblend/io/png.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
+#include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/resample.h>
 #include <polyblend/verify_hierarchy.h>

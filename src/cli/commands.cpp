@@ -6,6 +6,7 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
+#include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/verify_hierarchy.h>
 
@@ -213,13 +214,6 @@ std::string extension_of(const std::string& path) {
   return dot == std::string::npos ? "" : path.substr(dot);
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw File_error(path + ": cannot open the file for writing");
-  out << text;
-  if (!out.flush()) throw File_error(path + ": writing failed");
-}
-
 // The inputs faintly, the blend boldly.
 void write_blend_svg(const std::string& path, const std::vector<Polygon_2d>& inputs, const Polygon_2d& blended) {
   Svg_canvas canvas(1, 1, 480);
@@ -237,7 +231,7 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
   if (extension == ".poly")
     write_poly(path, polygon);
   else if (extension == ".wkt")
-    write_text(path, to_wkt(polygon) + "\n");
+    write_text_file(path, to_wkt(polygon) + "\n");
   else if (extension == ".svg")
     write_blend_svg(path, inputs, polygon);
   else

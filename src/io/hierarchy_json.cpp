@@ -1,11 +1,13 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
+#include <polyblend/io/text_file.h>
 
 #include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <limits>
 #include <ostream>
+#include <sstream>
 
 namespace polyblend {
 
@@ -182,10 +184,9 @@ void write_hierarchy_json(std::ostream& out, const Hierarchy_document& doc) {
 }
 
 void write_hierarchy_json(const std::string& path, const Hierarchy_document& doc) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw File_error(path + ": cannot open the file for writing");
-  write_hierarchy_json(out, doc);
-  if (!out.flush()) throw File_error(path + ": writing failed");
+  std::ostringstream text;
+  write_hierarchy_json(text, doc);
+  write_text_file(path, text.str());
 }
 
 Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& source) {

@@ -1,4 +1,5 @@
 #include <polyblend/io/poly.h>
+#include <polyblend/io/text_file.h>
 
 #include <charconv>
 #include <cmath>
@@ -108,10 +109,9 @@ void write_poly(std::ostream& out, const Polygon_2d& polygon) {
 }
 
 void write_poly(const std::string& path, const Polygon_2d& polygon) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw File_error(path + ": cannot open the file for writing");
-  write_poly(out, polygon);
-  if (!out.flush()) throw File_error(path + ": writing failed");
+  std::ostringstream text;
+  write_poly(text, polygon);
+  write_text_file(path, text.str());
 }
 
 }  // namespace polyblend

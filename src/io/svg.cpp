@@ -1,6 +1,7 @@
 #include <polyblend/Invalid_input.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
+#include <polyblend/io/text_file.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,34 +19,43 @@ constexpr double caption_height = 18.0;
 Svg_canvas::Svg_canvas(int columns, int rows, double panel_size)
     : columns_(columns), rows_(rows), panel_(panel_size), frames_(static_cast<std::size_t>(columns) * rows) {}
 
-void Svg_canvas::fit(int column, int row, const std::vector<Polygon_2d>& contents) {
+Panel_transform Panel_transform::fit(const std::vector<Polygon_2d>& contents, double left, double top, double size,
+                                     double margin) {
   double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
   for (const Polygon_2d& poly : contents)
     for (const Point_2d& p : poly) {
       xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
       ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
     }
-  if (!(xmax >= xmin)) return;
+  Panel_transform f;
+  if (!(xmax >= xmin)) return f;
   const double extent = std::max({xmax - xmin, ymax - ymin, std::numeric_limits<double>::min()});
-  const double inner = panel_ - 2 * margin;
-  Frame& f = frame(column, row);
+  const double inner = size - 2 * margin;
   f.scale = inner / extent;
-  // Centre the contents; y grows downwards in SVG, so flip it.
-  f.x0 = column * panel_ + margin + (inner - (xmax - xmin) * f.scale) / 2 - xmin * f.scale;
-  f.y0 = row * (panel_ + caption_height) + margin + (inner + (ymax - ymin) * f.scale) / 2 + ymin * f.scale;
+  // Centre the contents; y grows downwards in pictures, so flip it.
+  f.x0 = left + margin + (inner - (xmax - xmin) * f.scale) / 2 - xmin * f.scale;
+  f.y0 = top + margin + (inner + (ymax - ymin) * f.scale) / 2 + ymin * f.scale;
+  return f;
+}
+
+std::string svg_path_data(const Polygon_2d& polygon, const Panel_transform& transform) {
+  std::string d;
+  char buffer[64];
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point_2d q = transform(polygon[i]);
+    std::snprintf(buffer, sizeof buffer, "%c%.2f %.2f", i ? 'L' : 'M', q.x, q.y);
+    d += buffer;
+  }
+  return d + "Z";
+}
+
+void Svg_canvas::fit(int column, int row, const std::vector<Polygon_2d>& contents) {
+  frame(column, row) = Panel_transform::fit(contents, column * panel_, row * (panel_ + caption_height), panel_, margin);
 }
 
 void Svg_canvas::polygon(int column, int row, const Polygon_2d& polygon, const std::string& attributes) {
   if (polygon.empty()) return;
-  const Frame& f = frame(column, row);
-  body_ << "<path d=\"";
-  char buffer[64];
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%c%.2f %.2f", i ? 'L' : 'M', f.x0 + polygon[i].x * f.scale,
-                  f.y0 - polygon[i].y * f.scale);
-    body_ << buffer;
-  }
-  body_ << "Z\" " << attributes << "/>\n";
+  body_ << "<path d=\"" << svg_path_data(polygon, frame(column, row)) << "\" " << attributes << "/>\n";
 }
 
 void Svg_canvas::caption(int column, int row, const std::string& text) {
@@ -62,11 +72,25 @@ std::string Svg_canvas::str() const {
   return out.str();
 }
 
-void Svg_canvas::save(const std::string& path) const {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw File_error(path + ": cannot open the file for writing");
-  out << str();
-  if (!out.flush()) throw File_error(path + ": writing failed");
+void Svg_canvas::save(const std::string& path) const { write_text_file(path, str()); }
+
+void write_animated_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
+                        const std::vector<Polygon_2d>& inputs, double seconds) {
+  const double size = 512;
+  std::vector<Polygon_2d> everything = inputs;
+  everything.insert(everything.end(), frames.begin(), frames.end());
+  const Panel_transform view = Panel_transform::fit(everything, 0, 0, size, margin);
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size << "\" viewBox=\"0 0 "
+      << size << ' ' << size << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (const Polygon_2d& input : inputs)
+    out << "<path d=\"" << svg_path_data(input, view) << "\" fill=\"none\" stroke=\"#bbb\" stroke-dasharray=\"4 3\"/>\n";
+  const std::string first = frames.empty() ? "" : svg_path_data(frames.front(), view);
+  out << "<path d=\"" << first << "\" fill=\"#3b7dd8\" fill-opacity=\"0.45\" stroke=\"#123\" stroke-width=\"2\">\n"
+      << "<animate attributeName=\"d\" dur=\"" << seconds << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"";
+  for (std::size_t k = 0; k < frames.size(); ++k) out << (k ? ";" : "") << svg_path_data(frames[k], view);
+  out << "\"/>\n</path>\n</svg>\n";
+  write_text_file(path, out.str());
 }
 
 std::string level_colour(int level, int levels) {

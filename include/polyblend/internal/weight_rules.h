@@ -17,7 +17,7 @@ namespace internal {
 /// A broken rule: where, as indices the caller turns into its own wording,
 /// and why.
 struct Rule_violation {
-  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);  ///< no index
   std::size_t group = npos;  ///< the group concerned; npos: the groups as a whole
   std::size_t item = npos;   ///< in the checked list: the range, weight or key; npos: the list itself
   std::string reason;

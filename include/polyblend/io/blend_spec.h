@@ -27,6 +27,7 @@ struct Blend_spec_group {
   std::vector<double> weights;        ///< constant weights, one per shape
   std::vector<Weight_key> keyframes;  ///< weights over time, times in [0, 1] increasing
 
+  /// Field-by-field equality.
   friend bool operator==(const Blend_spec_group& a, const Blend_spec_group& b) {
     return a.name == b.name && a.ranges == b.ranges && a.colour == b.colour && a.scaling == b.scaling &&
            a.weights == b.weights && a.keyframes == b.keyframes;
@@ -36,20 +37,21 @@ struct Blend_spec_group {
 /// A blend (one frame) or a morph (several frames) of the shapes of one set.
 /// Kernel-free: shapes are file names.
 struct Blend_spec {
-  std::string source;                    ///< where the spec came from, for messages; not written
-  std::string description;               ///< free text, or empty
-  std::vector<std::string> shapes;       ///< .poly files; absolute when read from a file
-  std::vector<Blend_spec_group> groups;  ///< they split the input vertices
+  std::string source;                                   ///< where the spec came from, for messages; not written
+  std::string description;                              ///< free text, or empty
+  std::vector<std::string> shapes;                      ///< .poly files; absolute when read from a file
+  std::vector<Blend_spec_group> groups;                 ///< they split the input vertices
   Interpolation interpolation = Interpolation::linear;  ///< between keyframes
-  double sigma = default_blend_sigma;    ///< > 0
-  double epsilon = default_weight_epsilon;  ///< in (0, 1)
-  std::size_t frames = 1;                ///< >= 1; frame i is at time i / (frames - 1)
-  std::string output;                    ///< where to write the result; absolute when read, or empty
+  double sigma = default_blend_sigma;                   ///< > 0
+  double epsilon = default_weight_epsilon;              ///< in (0, 1)
+  std::size_t frames = 1;                               ///< >= 1; frame i is at time i / (frames - 1)
+  std::string output;                                   ///< where to write the result; absolute when read, or empty
 
+  /// Field-by-field equality, `source` aside: where a spec came from does not change it.
   friend bool operator==(const Blend_spec& a, const Blend_spec& b) {
     return a.description == b.description && a.shapes == b.shapes && a.groups == b.groups &&
-           a.interpolation == b.interpolation && a.sigma == b.sigma && a.epsilon == b.epsilon &&
-           a.frames == b.frames && a.output == b.output;
+           a.interpolation == b.interpolation && a.sigma == b.sigma && a.epsilon == b.epsilon && a.frames == b.frames &&
+           a.output == b.output;
   }
 };
 

@@ -11,6 +11,19 @@
 
 namespace polyblend {
 
+/// Maps world coordinates (y up) into a square panel of a picture (y down),
+/// fitting given contents with a margin, centred, aspect kept.
+struct Panel_transform {
+  double x0 = 0, y0 = 0, scale = 1;
+  /// The transform that fits `contents` into the square of side `size` at (left, top).
+  static Panel_transform fit(const std::vector<Polygon_2d>& contents, double left, double top, double size,
+                             double margin);
+  Point_2d operator()(const Point_2d& p) const { return {x0 + p.x * scale, y0 - p.y * scale}; }
+};
+
+/// The SVG path data "M x y L x y ... Z" of a polygon in picture coordinates.
+std::string svg_path_data(const Polygon_2d& polygon, const Panel_transform& transform);
+
 /// A grid of square panels, each showing shapes fitted into it (y up).
 class Svg_canvas {
  public:
@@ -28,15 +41,18 @@ class Svg_canvas {
   void save(const std::string& path) const;
 
  private:
-  struct Frame {
-    double x0 = 0, y0 = 0, scale = 1;
-  };
-  Frame& frame(int column, int row) { return frames_[static_cast<std::size_t>(row) * columns_ + column]; }
+  Panel_transform& frame(int column, int row) { return frames_[static_cast<std::size_t>(row) * columns_ + column]; }
   int columns_, rows_;
   double panel_;
-  std::vector<Frame> frames_;
+  std::vector<Panel_transform> frames_;
   std::ostringstream body_;
 };
+
+/// An animated SVG of a morph: the frames as one path whose shape a SMIL
+/// `<animate>` steps through (one value per frame, looping over `seconds`),
+/// over the input shapes drawn faintly. Plays in a browser.
+void write_animated_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
+                        const std::vector<Polygon_2d>& inputs, double seconds);
 
 /// A colour for level `level` of `levels` (fine levels light, coarse dark), as "#rrggbb".
 std::string level_colour(int level, int levels);
