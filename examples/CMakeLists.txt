@@ -14,3 +14,6 @@ polyblend_example(build_and_verify "${PICTURES}/bird-donkey-levels.svg"
 polyblend_example(blend_three_shapes "${PICTURES}/dog-duck-turkey-strip.svg"
   "${SETS}/paper-dog-duck-turkey-n250/mdi-dog-side.poly" "${SETS}/paper-dog-duck-turkey-n250/mdi-duck.poly"
   "${SETS}/paper-dog-duck-turkey-n250/mdi-turkey.poly")
+set(SPECS "${CMAKE_CURRENT_SOURCE_DIR}/specs")
+polyblend_example(part_swap "${SPECS}/turkey-with-duck-head.json" "${PICTURES}/part-swap-sigma.svg")
+polyblend_example(morph_with_influence "${SPECS}/dog-to-duck-via-turkey.json" "${PICTURES}/morph-influence.svg")

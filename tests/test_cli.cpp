@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace {
@@ -186,4 +188,79 @@ TEST_F(Cli, DistanceAndStats) {
   ASSERT_EQ(stats.code, 0) << stats.output;
   EXPECT_TRUE(contains(stats.output, "mdi-dog-side + mdi-duck + mdi-turkey"));
   EXPECT_TRUE(contains(stats.output, "mdi-duck + mdi-turkey"));
+}
+
+namespace {
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A small well-formedness check of XML: every element closed in order.
+bool well_formed_xml(const std::string& text) {
+  std::vector<std::string> open;
+  for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
+    const std::size_t end = text.find('>', at);
+    if (end == std::string::npos) return false;
+    const std::string tag = text.substr(at + 1, end - at - 1);
+    if (tag.empty() || tag[0] == '?' || tag[0] == '!' || tag.back() == '/') continue;
+    const std::string name = tag.substr(tag[0] == '/', tag.find_first_of(" \n\t/", 1) - (tag[0] == '/'));
+    if (tag[0] != '/') {
+      open.push_back(name);
+    } else {
+      if (open.empty() || open.back() != name) return false;
+      open.pop_back();
+    }
+  }
+  return open.empty();
+}
+
+const std::string specs = std::string(POLYBLEND_TEST_DATA_DIR) + "/../../examples/specs/";
+
+}  // namespace
+
+TEST_F(Cli, MorphWritesAnAnimatedSvgWithOneValuePerFrame) {
+  const Outcome r = run("morph " + specs + "dog-to-duck-via-turkey.json --frames 100 -o " + path("m.svg"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string svg = file_text(path("m.svg"));
+  EXPECT_TRUE(well_formed_xml(svg));
+  const std::size_t values = svg.find("values=\"");
+  ASSERT_NE(values, std::string::npos);
+  const std::string list = svg.substr(values, svg.find('"', values + 8) - values);
+  EXPECT_EQ(std::count(list.begin(), list.end(), ';') + 1, 100);
+  EXPECT_EQ(std::count(list.begin(), list.end(), 'M'), 100);
+  EXPECT_EQ(list.find("nan"), std::string::npos);
+}
+
+TEST_F(Cli, MorphWritesNumberedPngFramesAndAStrip) {
+  ASSERT_EQ(run("morph " + specs + "dog-to-duck-via-turkey.json --frames 5 -o " + path("f%02d.png")).code, 0);
+  for (int k = 0; k < 5; ++k) {
+    const std::string png = file_text(path("f0" + std::to_string(k) + ".png"));
+    EXPECT_EQ(png.substr(1, 3), "PNG") << k;
+  }
+  ASSERT_EQ(run("morph " + specs + "dog-to-duck-via-turkey.json --strip 6 -o " + path("s.svg")).code, 0);
+  EXPECT_TRUE(well_formed_xml(file_text(path("s.svg"))));
+  EXPECT_EQ(run("morph " + specs + "dog-to-duck-via-turkey.json -o " + path("m.gif")).code, 2);
+}
+
+TEST_F(Cli, BlendWithASpecAndItsPictures) {
+  const Outcome r = run("blend --spec " + specs + "turkey-with-duck-head.json -o " + path("swap.poly") + " --groups-svg " +
+                        path("g.svg") + " --weights-svg " + path("w.svg"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(polyblend::read_poly(path("swap.poly")).size(), 250u);
+  EXPECT_TRUE(well_formed_xml(file_text(path("g.svg"))));
+  EXPECT_TRUE(well_formed_xml(file_text(path("w.svg"))));
+  // A bad field is named by its JSON path, with exit code 2.
+  std::string spec = file_text(specs + "turkey-with-duck-head.json");
+  spec.replace(spec.find("\"sigma\": 4"), 10, "\"sigma\": -1");
+  for (const char* shape : {"mdi-dog-side", "mdi-duck", "mdi-turkey"}) {
+    const std::string from = "../../tests/data/sets/paper-dog-duck-turkey-n250/" + std::string(shape);
+    spec.replace(spec.find(from), from.size(), data + "/sets/paper-dog-duck-turkey-n250/" + shape);
+  }
+  const Outcome bad = run("blend --spec " + write("bad.json", spec) + " -o " + path("x.poly"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(contains(bad.output, "bad.json: sigma")) << bad.output;
 }

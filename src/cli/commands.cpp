@@ -1,6 +1,9 @@
 #include "commands.h"
 
 #include <polyblend/Blender.h>
+#include <polyblend/Weight_field.h>
+#include <polyblend/io/blend_spec.h>
+#include <polyblend/io/png.h>
 #include <polyblend/Compatible_hierarchy_2.h>
 #include <polyblend/Turning_function_2.h>
 #include <polyblend/io/hierarchy_json.h>
@@ -209,6 +212,12 @@ void add_verify(CLI::App& app, int& exit_code) {
 
 // ----- polyblend blend -------------------------------------------------------------
 
+std::string stem_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return name.substr(0, name.rfind('.'));
+}
+
 std::string extension_of(const std::string& path) {
   const std::size_t dot = path.rfind('.');
   return dot == std::string::npos ? "" : path.substr(dot);
@@ -238,8 +247,120 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
     throw CLI::ValidationError("--output", "unknown output format '" + extension + "' (expected .poly, .wkt or .svg)");
 }
 
+// ----- specs: groups, weights over time ---------------------------------------------
+
+// Everything a spec's frames need, set up once: the hierarchy of its shapes,
+// the propagated group information, and the buffers of one frame.
+class Spec_session {
+ public:
+  Spec_session(const std::string& path, const Construction_flags& construction)
+      : spec_(read_blend_spec(path)),
+        inputs_(read_shapes(spec_.shapes)),
+        hierarchy_(make_numeric_hierarchy(build<Epick_hierarchy_traits>(spec_.shapes, inputs_, construction))),
+        field_(hierarchy_.topology(), vertex_groups(spec_), spec_.sigma, spec_.epsilon),
+        tracks_(weight_tracks(spec_)),
+        group_weights_(spec_.groups.size(), inputs_.size()),
+        blender_(hierarchy_) {}
+
+  const Blend_spec& spec() const { return spec_; }
+  const std::vector<Polygon_2d>& inputs() const { return inputs_; }
+  const Numeric_hierarchy& hierarchy() const { return hierarchy_; }
+  const Weight_field& field() const { return field_; }
+
+  /// The blended polygon at time t (a buffer the next frame overwrites).
+  const Polygon_2d& frame(double t) {
+    group_weights_.assign(tracks_, t);
+    field_.mix(group_weights_, triangle_weights_);
+    return blender_.blend(triangle_weights_);
+  }
+  const Triangle_weights& triangle_weights() const { return triangle_weights_; }
+
+ private:
+  Blend_spec spec_;
+  std::vector<Polygon_2d> inputs_;
+  Numeric_hierarchy hierarchy_;
+  Weight_field field_;
+  std::vector<Weight_track> tracks_;
+  Group_weights group_weights_;
+  Triangle_weights triangle_weights_;
+  Blender blender_;
+};
+
+// "#rrggbb" of group g (its own colour, or one of a fixed palette).
+std::string group_colour(const Blend_spec& spec, std::size_t g) {
+  static const char* palette[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324"};
+  return spec.groups[g].colour.empty() ? palette[g % 8] : spec.groups[g].colour;
+}
+
+// Like the paper's Fig. 2: each input shape with its vertices coloured by group.
+void write_groups_svg(const std::string& path, const Spec_session& session) {
+  const auto& inputs = session.inputs();
+  Svg_canvas canvas(static_cast<int>(inputs.size()), 1, 320);
+  for (std::size_t s = 0; s < inputs.size(); ++s) {
+    const int column = static_cast<int>(s);
+    canvas.fit(column, 0, {inputs[s]});
+    canvas.polygon(column, 0, inputs[s], "fill=\"#f4f4f4\" stroke=\"#555\" stroke-width=\"1\"");
+    for (std::size_t g = 0; g < session.spec().groups.size(); ++g)
+      for (const Vertex_range& r : session.spec().groups[g].ranges) {
+        Polygon_2d run(inputs[s].begin() + r.first, inputs[s].begin() + r.last + 1);
+        canvas.polyline(column, 0, run, "fill=\"none\" stroke=\"" + group_colour(session.spec(), g) + "\" stroke-width=\"4\"");
+      }
+    canvas.caption(column, 0, stem_of(session.spec().shapes[s]));
+  }
+  canvas.save(path);
+}
+
+// The propagated weights: every triangle of the hierarchy (on the mean shape)
+// in the mix of the shapes' colours given by its weights at time t.
+void write_weights_svg(const std::string& path, Spec_session& session, double t) {
+  const Polygon_2d blended = session.frame(t);
+  const Triangle_weights& w = session.triangle_weights();
+  const Numeric_hierarchy& h = session.hierarchy();
+  const std::size_t n = h.shape_count();
+  static const double palette[][3] = {{230, 25, 75}, {60, 180, 75}, {67, 99, 216}, {245, 130, 49}, {145, 30, 180}};
+  Svg_canvas canvas(1, 1, 480);
+  const Polygon_2d mean = linear_blend(h, std::vector<double>(n, 1.0));
+  Polygon_2d all_points;
+  for (std::size_t v = 0; v < h.topology().vertex_count(); ++v) {
+    Point_2d p;
+    for (std::size_t s = 0; s < n; ++s) p = {p.x + h.points(s)[v].x / n, p.y + h.points(s)[v].y / n};
+    all_points.push_back(p);
+  }
+  canvas.fit(0, 0, {mean});
+  const auto& triangles = h.topology().triangles();
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    double rgb[3] = {0, 0, 0};
+    for (std::size_t s = 0; s < n; ++s)
+      for (int c = 0; c < 3; ++c) rgb[c] += w.shape[k * n + s] * palette[s % 5][c];
+    char colour[8];
+    std::snprintf(colour, sizeof colour, "#%02x%02x%02x", static_cast<int>(rgb[0]), static_cast<int>(rgb[1]),
+                  static_cast<int>(rgb[2]));
+    const Hierarchy_triangle& tri = triangles[k];
+    canvas.polygon(0, 0, {all_points[tri.base[0]], all_points[tri.detail], all_points[tri.base[1]]},
+                   std::string("fill=\"") + colour + "\" fill-opacity=\"0.5\" stroke=\"none\"");
+  }
+  canvas.polygon(0, 0, mean, "fill=\"none\" stroke=\"#222\" stroke-width=\"1\"");
+  canvas.caption(0, 0, "triangle weights at t = " + format_double(t) + " (colours: shapes in order)");
+  canvas.save(path);
+}
+
+struct Picture_flags {
+  std::string groups_svg, weights_svg;
+  void add_to(CLI::App* sub) {
+    sub->add_option("--groups-svg", groups_svg, "Draw the input shapes with their vertices coloured by group");
+    sub->add_option("--weights-svg", weights_svg, "Draw the triangles coloured by their propagated weights");
+  }
+  void write(Spec_session& session, double t) const {
+    if (!groups_svg.empty()) write_groups_svg(groups_svg, session);
+    if (!weights_svg.empty()) write_weights_svg(weights_svg, session, t);
+  }
+};
+
 struct Blend_command {
   std::vector<std::string> inputs;
+  std::string spec;
+  double t = 0;
+  Picture_flags pictures;
   std::string hierarchy;
   std::vector<double> weights;
   bool scale = false;
@@ -268,7 +389,17 @@ struct Blend_command {
     return Numeric_hierarchy(doc.topology, std::move(points));
   }
 
+  int run_spec() const {
+    if (!inputs.empty() || !hierarchy.empty() || !weights.empty())
+      throw CLI::ValidationError("--spec", "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
+    Spec_session session(spec, construction);
+    write_polygon(output, session.frame(t), session.inputs());
+    pictures.write(session, t);
+    return success;
+  }
+
   int run() const {
+    if (!spec.empty()) return run_spec();
     if (inputs.empty() && hierarchy.empty()) throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
     const std::vector<Polygon_2d> shapes = read_shapes(inputs);
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
@@ -293,11 +424,113 @@ void add_blend(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("blend", "Blend corresponding shapes with one weight per shape");
   sub->add_option("shapes", cmd->inputs, "Input shapes (.poly); optional with --hierarchy")->check(CLI::ExistingFile);
   sub->add_option("--hierarchy", cmd->hierarchy, "Use this hierarchy JSON instead of building one")->check(CLI::ExistingFile);
+  sub->add_option("--spec", cmd->spec, "A blend spec (groups, weights, keyframes; doc/weights.md)")->check(CLI::ExistingFile);
+  sub->add_option("--t", cmd->t, "With --spec: the time of the frame, in [0, 1] (default 0)")->check(CLI::Range(0.0, 1.0));
+  cmd->pictures.add_to(sub);
   sub->add_option("-w,--weights", cmd->weights, "One weight per shape, e.g. 0.5,0.3,0.2 (default: equal)")->delimiter(',');
   sub->add_flag("--scale", cmd->scale, "Scale every triangle to its current edge (paper Eq. 2 with w_s = 1)");
   sub->add_option("--method", cmd->method, "hierarchical (default) or linear (weighted vertex average)")
       ->check(CLI::IsMember({"hierarchical", "linear"}));
   sub->add_option("-o,--output", cmd->output, "Output: .poly, .wkt or .svg (the inputs faint, the blend bold)")->required();
+  cmd->construction.add_to(sub);
+  sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
+}
+
+// ----- polyblend morph ----------------------------------------------------------------
+
+// A terminal progress bar; silent when standard error is not a terminal.
+class Progress_bar {
+ public:
+  explicit Progress_bar(std::size_t total) : total_(total), shown_(isatty(STDERR_FILENO)) {}
+  void step(std::size_t done) const {
+    if (!shown_) return;
+    const int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total_, 1));
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu frames", std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), done, total_);
+    if (done == total_) std::fputc('\n', stderr);
+  }
+
+ private:
+  std::size_t total_;
+  bool shown_;
+};
+
+// "frames/%04d.png" with frame k.
+std::string numbered(const std::string& pattern, std::size_t k) {
+  char buffer[4096];
+  std::snprintf(buffer, sizeof buffer, pattern.c_str(), static_cast<int>(k));
+  return buffer;
+}
+
+struct Morph_command {
+  std::string spec_path;
+  std::string output;
+  std::size_t strip = 0;
+  std::size_t frames = 0;
+  Picture_flags pictures;
+  Construction_flags construction;
+
+  int run() const {
+    Spec_session session(spec_path, construction);
+    const std::string target = output.empty() ? session.spec().output : output;
+    if (target.empty()) throw CLI::ValidationError("--output", "give -o (the spec names no output)");
+    std::size_t count = strip ? strip : frames ? frames : session.spec().frames;
+    if (count < 2) count = 2;
+    const bool numbered_files = target.find('%') != std::string::npos;
+    const std::string extension = extension_of(target);
+    if (numbered_files && extension != ".svg" && extension != ".png")
+      throw CLI::ValidationError("--output", "numbered frames must be .svg or .png, not '" + extension + "'");
+    if (!numbered_files && extension != ".svg")
+      throw CLI::ValidationError("--output", "a morph goes to an animated .svg or to numbered frames (frames/%04d.png)");
+    std::vector<Polygon_2d> all;
+    const Progress_bar bar(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      all.push_back(session.frame(static_cast<double>(k) / static_cast<double>(count - 1)));
+      bar.step(k + 1);
+    }
+    std::vector<Polygon_2d> view = session.inputs();
+    view.insert(view.end(), all.begin(), all.end());
+    if (numbered_files) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::string file = numbered(target, k);
+        if (extension == ".png")
+          write_png(file, session.inputs(), all[k], view);
+        else
+          write_blend_svg(file, session.inputs(), all[k]);
+      }
+    } else if (strip) {
+      write_strip_svg(target, all, view);
+    } else {
+      write_animated_svg(target, all, session.inputs(), 4.0);
+    }
+    pictures.write(session, 0.0);
+    std::cout << "morph: " << count << " frames -> " << target << '\n';
+    return success;
+  }
+
+  // A film strip like the paper's Fig. 11-13, every frame framed alike.
+  static void write_strip_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
+                              const std::vector<Polygon_2d>& view) {
+    Svg_canvas canvas(static_cast<int>(frames.size()), 1, 160);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const int column = static_cast<int>(k);
+      canvas.fit(column, 0, view);
+      canvas.polygon(column, 0, frames[k], "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
+      canvas.caption(column, 0, "t = " + format_double(std::round(100.0 * k / (frames.size() - 1)) / 100));
+    }
+    canvas.save(path);
+  }
+};
+
+void add_morph(CLI::App& app, int& exit_code) {
+  auto cmd = std::make_shared<Morph_command>();
+  CLI::App* sub = app.add_subcommand("morph", "Render the frames of a spec over time t in [0, 1]");
+  sub->add_option("spec", cmd->spec_path, "The spec (doc/weights.md)")->required()->check(CLI::ExistingFile);
+  sub->add_option("-o,--output", cmd->output,
+                  "morph.svg (animated), frames/%04d.svg or frames/%04d.png (default: the spec's output)");
+  sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(CLI::PositiveNumber);
+  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(CLI::PositiveNumber);
+  cmd->pictures.add_to(sub);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
 }
@@ -322,11 +555,6 @@ void add_distance(CLI::App& app, int& exit_code) {
   });
 }
 
-std::string stem_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return name.substr(0, name.rfind('.'));
-}
 
 void add_stats(CLI::App& app, int& exit_code) {
   struct Options {
@@ -375,6 +603,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_hierarchy(app, exit_code);
   add_verify(app, exit_code);
   add_blend(app, exit_code);
+  add_morph(app, exit_code);
   add_distance(app, exit_code);
   add_stats(app, exit_code);
 }

@@ -58,6 +58,13 @@ void Svg_canvas::polygon(int column, int row, const Polygon_2d& polygon, const s
   body_ << "<path d=\"" << svg_path_data(polygon, frame(column, row)) << "\" " << attributes << "/>\n";
 }
 
+void Svg_canvas::polyline(int column, int row, const Polygon_2d& points, const std::string& attributes) {
+  if (points.empty()) return;
+  std::string d = svg_path_data(points, frame(column, row));
+  d.pop_back();  // an open line: no closing "Z"
+  body_ << "<path d=\"" << d << "\" " << attributes << "/>\n";
+}
+
 void Svg_canvas::caption(int column, int row, const std::string& text) {
   body_ << "<text x=\"" << column * panel_ + panel_ / 2 << "\" y=\"" << row * (panel_ + caption_height) + panel_ + 8
         << "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"12\">" << text << "</text>\n";

@@ -33,6 +33,8 @@ class Svg_canvas {
   void fit(int column, int row, const std::vector<Polygon_2d>& contents);
   /// Draws a closed polygon in a panel with the given SVG presentation attributes.
   void polygon(int column, int row, const Polygon_2d& polygon, const std::string& attributes);
+  /// Draws an open polyline in a panel.
+  void polyline(int column, int row, const Polygon_2d& points, const std::string& attributes);
   /// Writes a caption under a panel.
   void caption(int column, int row, const std::string& text);
   /// The SVG document.
