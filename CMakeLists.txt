@@ -42,6 +42,7 @@ add_library(polyblend
   src/resample.cpp
   src/Weight_field.cpp
   src/io/blend_spec.cpp
+  src/check_simple.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC

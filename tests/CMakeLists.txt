@@ -29,3 +29,4 @@ polyblend_test(test_size_restriction test_size_restriction.cpp)
 add_test(NAME installed_package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+polyblend_test(test_check_simple test_check_simple.cpp)

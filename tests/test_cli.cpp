@@ -264,3 +264,16 @@ TEST_F(Cli, BlendWithASpecAndItsPictures) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(contains(bad.output, "bad.json: sigma")) << bad.output;
 }
+
+TEST_F(Cli, CheckTellsSimpleFromNotSimple) {
+  Outcome r = run("check " + bird + " " + donkey);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, bird + ": simple"));
+  const std::string bowtie = write("bowtie.poly", "4\n0 0\n1 1\n1 0\n0 1\n");
+  r = run("check " + bird + " " + bowtie);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_TRUE(contains(r.output, bowtie + ": not simple: edge 0 (0-1) and edge 2 (2-3) meet")) << r.output;
+  r = run("check " + write("junk.poly", "x\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "junk.poly:1:")) << r.output;
+}

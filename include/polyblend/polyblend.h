@@ -5,6 +5,7 @@
 
 #include <polyblend/Blender.h>
 #include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/check_simple.h>
 #include <polyblend/Compatible_hierarchy_traits_2.h>
 #include <polyblend/Hierarchy_topology.h>
 #include <polyblend/Invalid_input.h>

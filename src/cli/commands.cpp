@@ -2,6 +2,7 @@
 
 #include <polyblend/Blender.h>
 #include <polyblend/Weight_field.h>
+#include <polyblend/check_simple.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/png.h>
 #include <polyblend/Compatible_hierarchy_2.h>
@@ -535,6 +536,23 @@ void add_morph(CLI::App& app, int& exit_code) {
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
 }
 
+// ----- polyblend check ----------------------------------------------------------------
+
+void add_check(CLI::App& app, int& exit_code) {
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  CLI::App* sub = app.add_subcommand("check", "Check exactly that polygons are simple (exit 0 all simple, 1 not, 2 unreadable)");
+  sub->add_option("shapes", *inputs, "Polygons (.poly)")->required()->check(CLI::ExistingFile);
+  sub->callback([inputs, &exit_code] {
+    const std::vector<Polygon_2d> shapes = read_shapes(*inputs);
+    exit_code = success;
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+      const Simplicity_report report = check_simple(shapes[s]);
+      std::cout << (*inputs)[s] << ": " << (report ? "simple" : "not simple: " + report.reason) << '\n';
+      if (!report) exit_code = failure;
+    }
+  });
+}
+
 // ----- polyblend distance and stats ------------------------------------------------
 
 void add_distance(CLI::App& app, int& exit_code) {
@@ -604,6 +622,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_verify(app, exit_code);
   add_blend(app, exit_code);
   add_morph(app, exit_code);
+  add_check(app, exit_code);
   add_distance(app, exit_code);
   add_stats(app, exit_code);
 }

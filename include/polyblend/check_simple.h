@@ -1,0 +1,32 @@
+// polyblend: an exact simplicity check of double polygons, for users.
+#ifndef POLYBLEND_CHECK_SIMPLE_H
+#define POLYBLEND_CHECK_SIMPLE_H
+
+#include <polyblend/Point_2d.h>
+
+#include <cstddef>
+#include <string>
+
+namespace polyblend {
+
+/// Whether a polygon is simple and, if not, the first two edges that meet.
+/// Edge i runs from vertex i to vertex i + 1 (mod N).
+struct Simplicity_report {
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  bool simple = true;
+  std::size_t first_edge = npos;   ///< the smaller index of the first meeting pair
+  std::size_t second_edge = npos;  ///< the larger one
+  std::string reason;              ///< empty when simple
+  explicit operator bool() const { return simple; }
+};
+
+/// Decides exactly (exact predicates on the stored doubles) whether
+/// `polygon` is simple: at least 3 vertices, and no two edges meet except
+/// consecutive edges at their shared vertex. Reports the meeting pair
+/// (i, j), i < j, that is smallest in lexicographic order. O(N log N + K)
+/// for K pairs of edges whose bounding boxes overlap.
+Simplicity_report check_simple(const Polygon_2d& polygon);
+
+}  // namespace polyblend
+
+#endif
