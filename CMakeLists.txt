@@ -43,6 +43,8 @@ add_library(polyblend
   src/Weight_field.cpp
   src/io/blend_spec.cpp
   src/check_simple.cpp
+  src/io/wkt_reader.cpp
+  src/io/svg_path.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC

@@ -30,3 +30,5 @@ add_test(NAME installed_package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 polyblend_test(test_check_simple test_check_simple.cpp)
+polyblend_test(test_wkt_svg test_wkt_svg.cpp)
+polyblend_test(test_correspondence test_correspondence.cpp)

@@ -10,6 +10,7 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
+#include <polyblend/io/svg_path.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/verify_hierarchy.h>
@@ -33,8 +34,14 @@ std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
   for (const std::string& path : paths) {
     const std::size_t dot = path.rfind('.');
     const std::string extension = dot == std::string::npos ? "" : path.substr(dot);
-    if (extension != ".poly") throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly)");
-    shapes.push_back(read_poly(path));
+    if (extension == ".poly")
+      shapes.push_back(read_poly(path));
+    else if (extension == ".wkt")
+      shapes.push_back(read_wkt_polygon(path));
+    else if (extension == ".svg")
+      shapes.push_back(read_svg_file(path));
+    else
+      throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
   }
   return shapes;
 }
