@@ -2,13 +2,90 @@
 #include <polyblend/Invalid_input.h>
 #include <polyblend/internal/blend_triangle.h>
 
+#include <emmintrin.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace polyblend {
 
+namespace internal {
+
+// Two doubles in one SSE2 register (every x86-64 processor has SSE2), as the
+// number type of the blend formulas (blend_triangle.h): the frame blends and
+// turns two slots at a time, and moves points as (x, y) pairs. Loads and
+// stores are aligned, so that loads fold into the arithmetic: the frame
+// buffers come from the allocator, 16-byte aligned on x86-64, and are
+// addressed at even indices or as Point_2d.
+class Lanes {
+ public:
+  Lanes() : v_(_mm_setzero_pd()) {}
+  Lanes(double x) : v_(_mm_set1_pd(x)) {}  // implicit: constants mix with lanes
+  explicit Lanes(__m128d v) : v_(v) {}
+  static Lanes load(const double* p) { return Lanes(_mm_load_pd(p)); }
+  static Lanes load(const Point_2d& p) { return load(&p.x); }
+  void store(double* p) const { _mm_store_pd(p, v_); }
+  void store(Point_2d& p) const { store(&p.x); }
+  Point_2d point() const {
+    Point_2d p;
+    store(p);
+    return p;
+  }
+  double low() const { return _mm_cvtsd_f64(v_); }
+  double high() const { return _mm_cvtsd_f64(_mm_unpackhi_pd(v_, v_)); }
+  __m128d v() const { return v_; }
+  Lanes& operator+=(Lanes b) {
+    v_ = _mm_add_pd(v_, b.v_);
+    return *this;
+  }
+
+ private:
+  __m128d v_;
+};
+
+struct Lane_mask {
+  static Lane_mask load(const std::uint64_t* p) {
+    return {_mm_castsi128_pd(_mm_load_si128(reinterpret_cast<const __m128i*>(p)))};
+  }
+  __m128d m;
+};
+
+inline Lanes operator+(Lanes a, Lanes b) { return Lanes(_mm_add_pd(a.v(), b.v())); }
+inline Lanes operator-(Lanes a, Lanes b) { return Lanes(_mm_sub_pd(a.v(), b.v())); }
+inline Lanes operator*(Lanes a, Lanes b) { return Lanes(_mm_mul_pd(a.v(), b.v())); }
+inline Lanes operator/(Lanes a, Lanes b) { return Lanes(_mm_div_pd(a.v(), b.v())); }
+inline Lane_mask operator>(Lanes a, Lanes b) { return {_mm_cmpgt_pd(a.v(), b.v())}; }
+inline Lane_mask operator<(Lanes a, Lanes b) { return {_mm_cmplt_pd(a.v(), b.v())}; }
+inline Lane_mask operator<=(Lanes a, Lanes b) { return {_mm_cmple_pd(a.v(), b.v())}; }
+inline Lane_mask operator==(Lanes a, Lanes b) { return {_mm_cmpeq_pd(a.v(), b.v())}; }
+inline Lane_mask operator!(Lane_mask a) { return {_mm_xor_pd(a.m, _mm_castsi128_pd(_mm_set1_epi32(-1)))}; }
+inline Lanes select(Lane_mask c, Lanes a, Lanes b) {
+  return Lanes(_mm_or_pd(_mm_and_pd(c.m, a.v()), _mm_andnot_pd(c.m, b.v())));
+}
+inline Lanes where(Lane_mask c, Lanes a) { return Lanes(_mm_and_pd(c.m, a.v())); }
+inline Lanes where_not(Lane_mask c, Lanes a) { return Lanes(_mm_andnot_pd(c.m, a.v())); }
+inline Lanes sqrt(Lanes a) { return Lanes(_mm_sqrt_pd(a.v())); }
+// -a where `c` holds, a elsewhere.
+inline Lanes negate_where(Lane_mask c, Lanes a) { return Lanes(_mm_xor_pd(a.v(), _mm_and_pd(c.m, _mm_set1_pd(-0.0)))); }
+// 0.5 with the sign of a.
+inline Lanes signed_half(Lanes a) { return Lanes(_mm_or_pd(_mm_and_pd(a.v(), _mm_set1_pd(-0.0)), _mm_set1_pd(0.5))); }
+// Rounded toward zero to an integer; |a| < 2^31.
+inline Lanes truncated(Lanes a) { return Lanes(_mm_cvtepi32_pd(_mm_cvttpd_epi32(a.v()))); }
+// The slot pairs (x[0], y[0]) and (x[1], y[1]) as points.
+inline void store_points(Lanes x, Lanes y, Point_2d* out) {
+  Lanes(_mm_unpacklo_pd(x.v(), y.v())).store(out[0]);
+  Lanes(_mm_unpackhi_pd(x.v(), y.v())).store(out[1]);
+}
+
+}  // namespace internal
+
 namespace {
+
+using internal::Lanes;
 
 constexpr std::size_t npos = Invalid_input::npos;
 
@@ -46,31 +123,76 @@ double checked_weight_sum(const std::vector<double>& weights, std::size_t n) {
   return checked_weight_sum(weights.data(), n, npos);
 }
 
-// The placed vertices of one triangle.
-struct Placement {
-  Point_2d start, end, apex;
-};
-
-// The local triangle scaled by `alpha`, turned to `direction` and moved so
-// that its base midpoint is `mid`.
-Placement place(const internal::Local_triangle& t, const Point_2d& mid, double alpha, double direction) {
-  const double c = alpha * std::cos(direction), s = alpha * std::sin(direction);
-  const double half = 0.5 * t.base;
-  return {{mid.x - half * c, mid.y - half * s},
-          {mid.x + half * c, mid.y + half * s},
-          {mid.x + t.apex.x * c - t.apex.y * s, mid.y + t.apex.x * s + t.apex.y * c}};
+// The polynomial with the N coefficients `c` (lowest degree first) at z,
+// given z, z^2, z^4, ... in `powers`, by Estrin's scheme: neighbouring terms
+// pair up with z, the pairs with z^2, and so on, so that the dependency chain
+// is logarithmic in N, not linear.
+template <std::size_t N>
+inline Lanes polynomial(const double (&c)[N], const Lanes* powers) {
+  Lanes terms[N];
+  for (std::size_t i = 0; i < N; ++i) terms[i] = c[i];
+  for (std::size_t m = N, level = 0; m > 1; m = (m + 1) / 2, ++level) {
+    for (std::size_t i = 0; 2 * i + 1 < m; ++i) terms[i] = terms[2 * i] + powers[level] * terms[2 * i + 1];
+    if (m % 2 == 1) terms[m / 2] = terms[m - 1];
+  }
+  return terms[0];
 }
 
-// Coordinates are far from overflow (doc/blending.md, limits), so the plain
-// formula is used rather than the slower std::hypot.
-double edge_length(const Point_2d& a, const Point_2d& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return std::sqrt(dx * dx + dy * dy);
+// cos and sin of two angles in (-pi, pi], to about 4e-16: the libm pair
+// costs as much as the rest of a triangle. The angle is reduced by the
+// nearest multiple q of pi (pi in two parts, q times a part exact for
+// |q| <= 1) to |r| <= pi/2; an odd q turns the vector by pi. There
+// sin(r) / r and cos(r) are polynomials of degree 8 in r^2, Chebyshev fits
+// on [0, (pi/2)^2] whose coefficients, rounded to double, are within 6e-17 of
+// sine and cosine.
+inline internal::Offset<Lanes> unit_vectors(Lanes a) {
+  static constexpr double sine[] = {1.0,
+                                    -0.16666666666666666,
+                                    0.008333333333333186,
+                                    -0.00019841269841208676,
+                                    2.7557319211229606e-06,
+                                    -2.5052106890569507e-08,
+                                    1.6058940878485947e-10,
+                                    -7.643026557955253e-13,
+                                    2.72157494212134e-15};
+  static constexpr double cosine[] = {1.0,
+                                      -0.4999999999999997,
+                                      0.04166666666666388,
+                                      -0.001388888888877299,
+                                      2.4801587277414923e-05,
+                                      -2.755731639102573e-07,
+                                      2.0876561839932e-09,
+                                      -1.1462901901726255e-11,
+                                      4.6089770026665827e-14};
+  constexpr double one_over_pi = 0.3183098861837907;
+  constexpr double pi_high = 3.141592653589793, pi_low = 1.2246467991473532e-16;
+  // Truncating a / pi + sign(a) / 2 rounds in any rounding mode.
+  const Lanes q = internal::truncated(a * one_over_pi + internal::signed_half(a));
+  const Lanes r = (a - q * pi_high) - q * pi_low, z = r * r, z2 = z * z, z4 = z2 * z2;
+  const Lanes powers[] = {z, z2, z4, z4 * z4};
+  const internal::Lane_mask odd = !(q == 0.0);
+  return {negate_where(odd, polynomial(cosine, powers)), negate_where(odd, r * polynomial(sine, powers))};
 }
 
-void add(Point_2d& sum, const Point_2d& p) {
-  sum.x += p.x;
-  sum.y += p.y;
+// The length of the edge from a to b. Coordinates are far from overflow
+// (doc/blending.md, limits), so the plain formula is used rather than the
+// slower std::hypot.
+double edge_length(Lanes a, Lanes b) {
+  const Lanes d = b - a, squares = d * d;
+  return std::sqrt(squares.low() + squares.high());
+}
+
+// Calls `run(n)` with the shape count as a compile-time constant for the
+// usual small counts, so that the loops over the shapes unroll.
+template <class Run>
+void with_shape_count(std::size_t n, Run&& run) {
+  switch (n) {
+    case 2: return run(std::integral_constant<std::size_t, 2>());
+    case 3: return run(std::integral_constant<std::size_t, 3>());
+    case 4: return run(std::integral_constant<std::size_t, 4>());
+    case 5: return run(std::integral_constant<std::size_t, 5>());
+    default: return run(n);
+  }
 }
 
 }  // namespace
@@ -87,41 +209,104 @@ Triangle_weights Triangle_weights::uniform(const Numeric_hierarchy& h, const std
 
 Blender::Blender(const Numeric_hierarchy& hierarchy)
     : hierarchy_(&hierarchy),
-      shape_weights_(hierarchy.triangle_count() * hierarchy.shape_count()),
+      shape_weights_((hierarchy.triangle_count() + 1) / 2 * 2 * hierarchy.shape_count()),
       scaling_weights_(hierarchy.triangle_count()),
-      direction_(hierarchy.triangle_count()),
-      position_(hierarchy.topology().vertex_count()),
-      sum_(hierarchy.topology().vertex_count()),
+      direction_((hierarchy.triangle_count() + 1) / 2 * 2 + 1),
+      base_(block),
+      apex_x_(block),
+      apex_y_(block),
+      half_base_(block),
+      apex_(block),
+      state_(4 * hierarchy.topology().vertex_count()),
       output_(hierarchy.input_vertex_count()) {
-  plan_averaging();
+  plan_steps();
+  plan_placement_order();
 }
 
-void Blender::plan_averaging() {
+// Levels are contiguous runs of slots, so the averaging of each level can be
+// decided per use: a base vertex used m times in its level collects its
+// placements in its partial sum, and its position, which the other triangles
+// of the level still read, changes only at its last use.
+void Blender::plan_steps() {
   const Numeric_hierarchy& h = *hierarchy_;
-  const int top = h.level_count();
-  average_first_.assign(static_cast<std::size_t>(top) + 1, 0);
-  std::vector<unsigned> uses(h.topology().vertex_count(), 0);
-  for (int level = top - 1; level >= 1; --level) {
-    const std::size_t first = average_vertex_.size();
-    average_first_[level] = first;
-    for (std::size_t k = h.level_first_slot_[level]; k < h.level_first_slot_[level - 1]; ++k)
-      for (Vertex_id v : {h.base_start_[k], h.base_end_[k]})
-        if (uses[v]++ == 0) average_vertex_.push_back(v);
-    for (std::size_t i = first; i < average_vertex_.size(); ++i) {
-      average_scale_.push_back(1.0 / (1.0 + uses[average_vertex_[i]]));
-      uses[average_vertex_[i]] = 0;
-    }
+  const std::size_t count = h.triangle_count(), vertices = h.topology().vertex_count();
+  const auto at = [](std::size_t point) { return static_cast<std::uint32_t>(2 * point); };
+  const std::uint32_t x_axis = static_cast<std::uint32_t>(direction_.size() - 1);
+  // A padding slot pairs an odd last slot: it is blended and turned, never placed.
+  steps_.assign(direction_.size() - 1, {0, 0, 0, x_axis, {}});
+  for (std::size_t k = 0; k < count; ++k)
+    steps_[k] = {at(h.base_start_[k]), at(h.base_end_[k]), at(h.detail_[k]),
+                 k == 0 ? x_axis : static_cast<std::uint32_t>(h.parent_slot_[k]), {}};
+  std::vector<unsigned> uses(vertices, 0), seen(vertices, 0);
+  for (int level = h.level_count() - 1; level >= 1; --level) {
+    const std::size_t first = h.level_first_slot_[level], last = h.level_first_slot_[level - 1];
+    for (std::size_t k = first; k < last; ++k) ++uses[h.base_start_[k]], ++uses[h.base_end_[k]];
+    for (std::size_t k = first; k < last; ++k)
+      for (int j = 0; j < 2; ++j) {
+        const Vertex_id v = j == 0 ? h.base_start_[k] : h.base_end_[k];
+        const bool is_first = seen[v]++ == 0, is_last = seen[v] == uses[v];
+        const std::uint32_t scale = is_last ? uses[v] : 0;
+        steps_[k].base[j] = {at(is_first ? v : vertices + v), at(is_last ? v : vertices + v), 4 * scale};
+        while (scales_.size() <= 4 * scale) {
+          const double s = scales_.empty() ? 1.0 : 1.0 / (1.0 + scales_.size() / 4);
+          scales_.insert(scales_.end(), {s, s, 0.5 * s, 0.5 * s});
+        }
+      }
+    for (std::size_t k = first; k < last; ++k)
+      for (Vertex_id v : {h.base_start_[k], h.base_end_[k]}) uses[v] = seen[v] = 0;
   }
-  average_first_[0] = average_vertex_.size();
-  if (top >= 1) average_first_[top] = 0;
+}
+
+// Placing a triangle waits for the positions it reads, which are often the
+// ones the previous triangle wrote. Within a block the placements are
+// therefore sorted by their depth in the block's dependency graph (ties in
+// slot order): a placement that reads a point comes after the one that
+// wrote it, one that writes a point after those that read or wrote it
+// before, so every point sees the same reads and writes as in slot order
+// and the results do not change, but independent placements follow each
+// other and their waits overlap.
+void Blender::plan_placement_order() {
+  const std::size_t count = hierarchy_->triangle_count();
+  place_order_.resize(count);
+  // Per point of state_: the depth of its last writer and of its deepest
+  // reader in the current block, -1 for none.
+  std::vector<int> written(state_.size(), -1), read(state_.size(), -1);
+  std::vector<int> depth(block);
+  std::vector<std::uint32_t> touched;
+  for (std::size_t first = 0; first < count; first += block) {
+    const std::size_t size = std::min(block, count - first);
+    for (std::size_t i = 0; i < size; ++i) {
+      const Step& step = steps_[first + i];
+      // The root writes its three vertices.
+      const std::uint32_t reads[] = {step.start, step.end, step.base[0].from, step.base[1].from};
+      const std::uint32_t writes[] = {first + i == 0 ? step.start : step.base[0].to,
+                                      first + i == 0 ? step.end : step.base[1].to, step.detail};
+      int d = 0;
+      if (first + i > 0)
+        for (std::uint32_t point : reads) d = std::max(d, written[point] + 1);
+      for (std::uint32_t point : writes) d = std::max({d, written[point], read[point]});
+      depth[i] = d;
+      if (first + i > 0)
+        for (std::uint32_t point : reads) read[point] = std::max(read[point], d);
+      for (std::uint32_t point : writes) written[point] = d;
+      touched.insert(touched.end(), std::begin(reads), std::end(reads));
+      touched.insert(touched.end(), std::begin(writes), std::end(writes));
+    }
+    std::uint8_t* const order = place_order_.data() + first;
+    for (std::size_t i = 0; i < size; ++i) order[i] = static_cast<std::uint8_t>(i);
+    std::stable_sort(order, order + size, [&](std::uint8_t a, std::uint8_t b) { return depth[a] < depth[b]; });
+    for (std::uint32_t point : touched) written[point] = read[point] = -1;
+    touched.clear();
+  }
 }
 
 Blender::Frame_weights Blender::load(const std::vector<double>& weights, bool scaling) {
   const std::size_t n = hierarchy_->shape_count();
   const double sum = checked_weight_sum(weights, n);
-  for (std::size_t s = 0; s < n; ++s) shape_weights_[s] = weights[s] / sum;
-  scaling_weights_[0] = scaling ? 1.0 : 0.0;
-  return {shape_weights_.data(), 0, scaling_weights_.data(), 0};
+  for (std::size_t s = 0; s < n; ++s) shape_weights_[2 * s] = shape_weights_[2 * s + 1] = weights[s] / sum;
+  scaling_weights_[0] = 1.0;
+  return {shape_weights_.data(), 0, internal::heaviest_shape(n, shape_weights_.data(), 2),
+          scaling ? scaling_weights_.data() : nullptr, 0};
 }
 
 Blender::Frame_weights Blender::load(const Triangle_weights& weights) {
@@ -139,93 +324,152 @@ Blender::Frame_weights Blender::load(const Triangle_weights& weights) {
     const double* row = weights.shape.data() + t * n;
     const double sum = checked_weight_sum(row, n, t);
     const std::size_t k = h.slot(t);
-    for (std::size_t s = 0; s < n; ++s) shape_weights_[k * n + s] = row[s] / sum;
+    for (std::size_t s = 0; s < n; ++s) shape_weights_[(k / 2 * n + s) * 2 + k % 2] = row[s] / sum;
     const double ws = weights.scaling[t];
     if (!(ws >= 0 && ws <= 1))
       throw Invalid_input(npos, npos, triangle_prefix(t) + "scaling weight " + number_text(ws) + " is not in [0, 1]");
     scaling_weights_[k] = ws;
   }
-  return {shape_weights_.data(), n, scaling_weights_.data(), 1};
+  return {shape_weights_.data(), n, npos, scaling_weights_.data(), 1};
 }
 
-internal::Blended_triangle Blender::blend_slot(const Frame_weights& f, std::size_t k) const {
-  const Numeric_hierarchy& h = *hierarchy_;
-  const std::size_t n = h.shape_count(), cell = k * n;
-  return internal::blend_triangle(n, f.shape + k * f.shape_stride,
-                                  {h.at_apex_.data() + cell, h.at_start_.data() + cell, h.at_end_.data() + cell,
-                                   h.angle_.data() + cell, h.apex_left_.data() + cell});
+// Blends the slot pairs of [first, first + size) into the block buffers and
+// places their directions: the parent's placed base direction (the direction
+// it was given when it was placed, before the averaging moved its base
+// vertices) plus the blended relative angle, wrapped to keep the angle small,
+// and so its sine and cosine accurate, down long chains.
+template <class Count>
+void Blender::blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
+  const Numeric_hierarchy::Slot_pair* pairs = hierarchy_->pairs_.data();
+  for (std::size_t i = 0; i < size; i += 2) {
+    const std::size_t k = first + i, p = k / 2;
+    const Numeric_hierarchy::Slot_pair* data = pairs + p * n;
+    const double* w = f.shape + 2 * p * f.pair_stride;
+    const auto sample = [&](std::size_t s) {
+      const Numeric_hierarchy::Slot_pair& d = data[s];
+      return internal::Shape_sample<Lanes, internal::Lane_mask>{
+          Lanes::load(w + 2 * s),   internal::Lane_mask::load(d.left), Lanes::load(d.at_apex),
+          Lanes::load(d.at_start), Lanes::load(d.at_end),              Lanes::load(d.angle)};
+    };
+    const Lanes ref_angle = f.heaviest != npos
+                                ? Lanes::load(data[f.heaviest].angle)
+                                : Lanes(_mm_set_pd(data[internal::heaviest_shape(n, w + 1, 2)].angle[1],
+                                                   data[internal::heaviest_shape(n, w, 2)].angle[0]));
+    const internal::Blended<Lanes> b = hierarchy_->close_angles_[p]
+                                           ? internal::blend_samples<false>(n, sample, ref_angle)
+                                           : internal::blend_samples<true>(n, sample, ref_angle);
+    b.shape.base.store(&base_[i]);
+    b.shape.apex.x.store(&apex_x_[i]);
+    b.shape.apex.y.store(&apex_y_[i]);
+    direction_[k] = internal::wrap_angle(direction_[steps_[k].parent] + b.angle.low());
+    direction_[k + 1] = internal::wrap_angle(direction_[steps_[k + 1].parent] + b.angle.high());
+  }
 }
 
+// Turns the blended triangles of the block to their directions.
+void Blender::turn_block(std::size_t first, std::size_t size) {
+  // Local copies: the stores could otherwise alias the members.
+  const double* const direction = direction_.data() + first;
+  const double *const base = base_.data(), *const apex_x = apex_x_.data(), *const apex_y = apex_y_.data();
+  Point_2d *const half_base = half_base_.data(), *const apex = apex_.data();
+  for (std::size_t i = 0; i < size; i += 2) {
+    const internal::Offset<Lanes> d = unit_vectors(Lanes::load(direction + i));
+    const Lanes half = 0.5 * Lanes::load(base + i), x = Lanes::load(apex_x + i), y = Lanes::load(apex_y + i);
+    internal::store_points(half * d.x, half * d.y, half_base + i);
+    internal::store_points(x * d.x - y * d.y, x * d.y + y * d.x, apex + i);
+  }
+}
+
+// The root, slot 0 of the first block: at the weighted mean of the shapes'
+// root base midpoints, scale 1.
 void Blender::place_root(const Frame_weights& f, Blend_trace* trace) {
   const Numeric_hierarchy& h = *hierarchy_;
-  const std::size_t n = h.shape_count();
-  const double* w = f.shape;
-  const internal::Blended_triangle b = blend_slot(f, 0);
-  Point_2d mid;
-  for (std::size_t s = 0; s < n; ++s) {
-    mid.x += w[s] * h.root_midpoint_[s].x;
-    mid.y += w[s] * h.root_midpoint_[s].y;
-  }
-  direction_[0] = internal::wrap_angle(b.angle);
-  const Placement p = place(b.shape, mid, 1.0, direction_[0]);
-  position_[h.base_start_[0]] = p.start;
-  position_[h.base_end_[0]] = p.end;
-  position_[h.detail_[0]] = p.apex;
+  Lanes mid = 0.0;
+  for (std::size_t s = 0; s < h.shape_count(); ++s) mid += f.shape[2 * s] * Lanes::load(h.root_midpoint_[s]);
+  const Lanes half = Lanes::load(half_base_[0]);
+  const Step& step = steps_[0];
+  const Lanes start = mid - half, end = mid + half, apex = mid + Lanes::load(apex_[0]);
+  start.store(&state_[step.start]);
+  end.store(&state_[step.end]);
+  apex.store(&state_[step.detail]);
   if (trace)
-    trace->triangles.push_back({h.order_[0], h.level_count(), {{p.start, p.end}}, {{p.start, p.end}}, p.apex,
-                                b.shape.base, 1.0});
+    trace->triangles.push_back({h.order_[0], h.level_count(), {{start.point(), end.point()}},
+                                {{start.point(), end.point()}}, apex.point(), base_[0], 1.0});
 }
 
-template <bool traced>
-void Blender::place_triangle(const Frame_weights& f, std::size_t k, Blend_trace* trace) {
-  const Numeric_hierarchy& h = *hierarchy_;
-  const internal::Blended_triangle b = blend_slot(f, k);
-  const Vertex_id u = h.base_start_[k], w = h.base_end_[k];
-  const Point_2d e0 = position_[u], e1 = position_[w];
-  const Point_2d mid{0.5 * (e0.x + e1.x), 0.5 * (e0.y + e1.y)};
-  const double ws = f.scaling[k * f.scaling_stride];
-  double alpha = 1.0;
-  if (ws != 0 && b.shape.base > 0) alpha = (1 - ws) + ws * edge_length(e0, e1) / b.shape.base;
-  // The parent's placed base direction: the direction it was given when it
-  // was placed, before the averaging moved its base vertices. Wrapping keeps
-  // the angle small, and so its sine and cosine accurate, down long chains.
-  const double direction = internal::wrap_angle(direction_[h.parent_slot_[k]] + b.angle);
-  direction_[k] = direction;
-  const Placement p = place(b.shape, mid, alpha, direction);
-  add(sum_[u], p.start);
-  add(sum_[w], p.end);
-  position_[h.detail_[k]] = p.apex;
-  if constexpr (traced)
-    trace->triangles.push_back({h.order_[k], h.topology().triangles()[h.order_[k]].level, {{e0, e1}},
-                                {{p.start, p.end}}, p.apex, b.shape.base, alpha});
+// The slots [first, first + size) of a block but the root, in placement
+// order (plan_placement_order); traced, in slot order. Every triangle reads
+// the positions its level starts with (plan_steps); detail vertices of a
+// level are never its base vertices (removals of one level are not
+// adjacent), so they are written at once.
+template <bool traced, bool scaled>
+void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t size, Blend_trace* trace) {
+  // Local copies: the stores could otherwise alias the members.
+  double* const state = state_.data();
+  const double* const scales = scales_.data();
+  const Step* const steps = steps_.data() + first;
+  const std::uint8_t* const order = place_order_.data() + first;
+  const Point_2d* const half_base = half_base_.data();
+  const Point_2d* const apex_vector = apex_.data();
+  const double* const base = base_.data();
+  // A level at which the reconstruction stops can end within the block.
+  const std::size_t listed = std::min(block, hierarchy_->triangle_count() - first);
+  for (std::size_t j = first == 0 ? 1 : 0; j < listed; ++j) {
+    const std::size_t i = traced ? j : order[j];
+    if (i >= size) continue;
+    const Step& step = steps[i];
+    const Lanes e0 = Lanes::load(state + step.start), e1 = Lanes::load(state + step.end);
+    const Lanes ends = e0 + e1, mid = 0.5 * ends;
+    double alpha = 1.0;
+    Lanes half = Lanes::load(half_base[i]), apex = Lanes::load(apex_vector[i]);
+    if constexpr (scaled) {
+      const double ws = f.scaling[(first + i) * f.scaling_stride];
+      if (ws != 0 && base[i] > 0) alpha = (1 - ws) + ws * edge_length(e0, e1) / base[i];
+      half = alpha * half;
+      apex = alpha * apex;
+    }
+    // (sum + mid -+ half) scale as (sum -+ half) scale + ends scale / 2:
+    // positions depend on the previous triangles' through fewer operations.
+    const auto update = [&](const Base_update& u, Lanes moved_sum) {
+      const double* scale = scales + u.scale;
+      (Lanes::load(scale) * moved_sum + Lanes::load(scale + 2) * ends).store(state + u.to);
+    };
+    update(step.base[0], Lanes::load(state + step.base[0].from) - half);
+    update(step.base[1], Lanes::load(state + step.base[1].from) + half);
+    (mid + apex).store(state + step.detail);
+    if constexpr (traced) {
+      const Numeric_hierarchy& h = *hierarchy_;
+      const std::size_t t = h.order_[first + i];
+      trace->triangles.push_back({t, h.topology().triangles()[t].level, {{e0.point(), e1.point()}},
+                                  {{(mid - half).point(), (mid + half).point()}}, (mid + apex).point(), base[i], alpha});
+    }
+  }
 }
 
-// All triangles of a level read the positions the level starts with: the
-// base vertices gather their placements in sum_ and move only at the end.
-// Detail vertices of a level are never its base vertices (removals of one
-// level are not adjacent), so they can be written at once.
-template <bool traced>
-void Blender::place_level(const Frame_weights& f, int level, Blend_trace* trace) {
-  const Numeric_hierarchy& h = *hierarchy_;
-  const std::size_t a0 = average_first_[level], a1 = average_first_[level - 1];
-  for (std::size_t i = a0; i < a1; ++i) sum_[average_vertex_[i]] = position_[average_vertex_[i]];
-  for (std::size_t k = h.level_first_slot_[level]; k < h.level_first_slot_[level - 1]; ++k)
-    place_triangle<traced>(f, k, trace);
-  for (std::size_t i = a0; i < a1; ++i) {
-    const Vertex_id v = average_vertex_[i];
-    position_[v] = {sum_[v].x * average_scale_[i], sum_[v].y * average_scale_[i]};
+// Slots [0, end) in blocks: blend and direct a block, turn it, place it.
+template <bool traced, class Count>
+void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
+  for (std::size_t first = 0; first < end; first += block) {
+    const std::size_t size = std::min(block, end - first);
+    blend_block(f, n, first, size);
+    turn_block(first, size);
+    if (first == 0) place_root(f, trace);
+    if (f.scaling)
+      place_block<traced, true>(f, first, size, trace);
+    else
+      place_block<traced, false>(f, first, size, trace);
   }
 }
 
 template <bool traced>
 void Blender::reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   if constexpr (traced) trace->triangles.clear();
-  place_root(f, trace);
-  for (int level = hierarchy_->level_count() - 1; level > stop_level; --level) place_level<traced>(f, level, trace);
+  const std::size_t end = hierarchy_->level_first_slot_[stop_level];
+  with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, std::max<std::size_t>(end, 1), trace); });
 }
 
 const Polygon_2d& Blender::output() {
-  for (std::size_t i = 0; i < output_.size(); ++i) output_[i] = position_[i];
+  for (std::size_t i = 0; i < output_.size(); ++i) output_[i] = {state_[2 * i], state_[2 * i + 1]};
   return output_;
 }
 
@@ -254,7 +498,7 @@ Level_polygon Blender::blend_level(const Triangle_weights& weights, int level) {
   out.level = level;
   out.ids = hierarchy_->topology().polygon_at_level(level);
   out.points.reserve(out.ids.size());
-  for (Vertex_id v : out.ids) out.points.push_back(position_[v]);
+  for (Vertex_id v : out.ids) out.points.push_back({state_[2 * v], state_[2 * v + 1]});
   return out;
 }
 

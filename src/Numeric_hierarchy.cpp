@@ -100,26 +100,31 @@ void Numeric_hierarchy::lay_out_slots() {
 
 void Numeric_hierarchy::measure_triangles() {
   const std::size_t n = shape_count(), count = triangle_count();
-  at_apex_.resize(count * n);
-  at_start_.resize(count * n);
-  at_end_.resize(count * n);
-  angle_.resize(count * n);
-  apex_left_.resize(count * n);
+  pairs_.assign((count + 1) / 2 * n, Slot_pair());
   std::vector<double> base_angle(count * n);
   // Slot order puts every parent before its children.
   for (std::size_t k = 0; k < count; ++k)
     for (std::size_t s = 0; s < n; ++s) {
       const Polygon_2d& p = points_[s];
       const internal::Triangle_measure m = internal::measure_triangle(p[base_start_[k]], p[detail_[k]], p[base_end_[k]]);
-      const std::size_t i = k * n + s;
-      at_apex_[i] = m.at_apex;
-      at_start_[i] = m.at_start;
-      at_end_[i] = m.at_end;
-      apex_left_[i] = m.apex_left ? 1 : 0;
-      base_angle[i] = m.base_angle;
+      Slot_pair& pair = pairs_[k / 2 * n + s];
+      const std::size_t lane = k % 2;
+      pair.at_apex[lane] = m.at_apex;
+      pair.at_start[lane] = m.at_start;
+      pair.at_end[lane] = m.at_end;
+      pair.left[lane] = m.apex_left ? ~std::uint64_t(0) : 0;
+      base_angle[k * n + s] = m.base_angle;
       const double reference = k == 0 ? 0.0 : base_angle[parent_slot_[k] * n + s];
-      angle_[i] = internal::wrap_angle(m.base_angle - reference);
+      pair.angle[lane] = internal::wrap_angle(m.base_angle - reference);
     }
+  close_angles_.assign(pairs_.size() / n, 1);
+  for (std::size_t p = 0; p < close_angles_.size(); ++p)
+    for (std::size_t lane = 0; lane < 2; ++lane)
+      for (std::size_t s = 0; s < n; ++s)
+        for (std::size_t r = 0; r < n; ++r) {
+          const double difference = pairs_[p * n + s].angle[lane] - pairs_[p * n + r].angle[lane];
+          if (internal::wrap_angle(difference) != difference) close_angles_[p] = 0;
+        }
   root_midpoint_.resize(n);
   for (std::size_t s = 0; s < n; ++s) {
     const Point_2d &u = points_[s][base_start_[0]], &w = points_[s][base_end_[0]];
@@ -128,18 +133,15 @@ void Numeric_hierarchy::measure_triangles() {
 }
 
 double Numeric_hierarchy::base_length(std::size_t t, std::size_t s) const {
-  const std::size_t i = cell(t, s);
-  return 0.5 * (at_start_[i] + at_end_[i]);
+  return 0.5 * (field(&Slot_pair::at_start, t, s) + field(&Slot_pair::at_end, t, s));
 }
 
 double Numeric_hierarchy::leg_p(std::size_t t, std::size_t s) const {
-  const std::size_t i = cell(t, s);
-  return 0.5 * (at_apex_[i] + at_start_[i]);
+  return 0.5 * (field(&Slot_pair::at_apex, t, s) + field(&Slot_pair::at_start, t, s));
 }
 
 double Numeric_hierarchy::leg_q(std::size_t t, std::size_t s) const {
-  const std::size_t i = cell(t, s);
-  return 0.5 * (at_apex_[i] + at_end_[i]);
+  return 0.5 * (field(&Slot_pair::at_apex, t, s) + field(&Slot_pair::at_end, t, s));
 }
 
 }  // namespace polyblend

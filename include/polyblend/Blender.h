@@ -13,13 +13,10 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace polyblend {
-
-namespace internal {
-struct Blended_triangle;
-}  // namespace internal
 
 /// The weights of one frame, per triangle of the hierarchy (topology
 /// triangle index t, n shapes): `shape[t * n + s]` is the weight of shape s
@@ -97,38 +94,73 @@ class Blender {
   Level_polygon blend_level(const Triangle_weights& weights, int level);
 
  private:
-  // A frame's normalised weights; a stride of 0 repeats one row for all.
+  // A frame's normalised weights. Shape weights come as {slot 2p, slot 2p + 1}
+  // for each pair of slots p and shape s at (p * pair_stride + s) * 2; a
+  // stride of 0 repeats one row for all, as does a scaling stride of 0.
+  // `heaviest` is the heaviest shape of every triangle, or npos if it varies;
+  // no scaling weights mean 0 for all.
   struct Frame_weights {
     const double* shape;
-    std::size_t shape_stride;
+    std::size_t pair_stride;
+    std::size_t heaviest;
     const double* scaling;
     std::size_t scaling_stride;
   };
-  void plan_averaging();
+  // How a placed base vertex enters the mean of its level: the running sum
+  // (the vertex's position at its first use in the level, its partial sum
+  // after that) plus the placement goes to the partial sum, or at the last
+  // use, scaled by 1 / (1 + uses), to the position.
+  struct Base_update {
+    std::uint32_t from;   // a point of state_
+    std::uint32_t to;     // a point of state_
+    std::uint32_t scale;  // the scale's entry in scales_
+  };
+  // One triangle, in reconstruction order: its vertices, points of state_.
+  struct Step {
+    std::uint32_t start, end, detail;
+    std::uint32_t parent;  // the parent's slot; the root's: the x axis
+    std::array<Base_update, 2> base;
+  };
+  void plan_steps();
+  void plan_placement_order();
   Frame_weights load(const std::vector<double>& weights, bool scaling);
   Frame_weights load(const Triangle_weights& weights);
   template <bool traced>
   void reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace);
-  template <bool traced>
-  void place_level(const Frame_weights& f, int level, Blend_trace* trace);
-  template <bool traced>
-  void place_triangle(const Frame_weights& f, std::size_t k, Blend_trace* trace);
-  internal::Blended_triangle blend_slot(const Frame_weights& f, std::size_t k) const;
+  template <bool traced, class Count>
+  void reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace);
+  template <class Count>
+  void blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
+  void turn_block(std::size_t first, std::size_t size);
   void place_root(const Frame_weights& f, Blend_trace* trace);
+  template <bool traced, bool scaled>
+  void place_block(const Frame_weights& f, std::size_t first, std::size_t size, Blend_trace* trace);
   const Polygon_2d& output();
 
   const Numeric_hierarchy* hierarchy_;
-  // Base vertices averaged at level L: [average_first_[L], average_first_[L - 1])
-  // of average_vertex_, each with 1 / (1 + the number of its triangles there).
-  std::vector<Vertex_id> average_vertex_;
-  std::vector<double> average_scale_;
-  std::vector<std::size_t> average_first_;
+  std::vector<Step> steps_;  // per slot, a padding slot included
+  // Per block, its slots (from the block's first) in placement order.
+  std::vector<std::uint8_t> place_order_;
+  // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,
+  // twice; s_0 = 1 and s_m = 1 / (1 + m).
+  std::vector<double> scales_;
   // Frame buffers.
-  std::vector<double> shape_weights_;    // slot-major
+  std::vector<double> shape_weights_;
   std::vector<double> scaling_weights_;  // per slot
-  std::vector<double> direction_;        // placed base direction per slot
-  std::vector<Point_2d> position_;       // per vertex id
-  std::vector<Point_2d> sum_;            // per vertex id, for the averaging
+  // The placed base direction per slot, then 0 for the x axis.
+  std::vector<double> direction_;
+  // A block of slots at a time: the blended base and apex, then the base's
+  // half and the apex as placed vectors (scale 1, turned to the direction).
+  static constexpr std::size_t block = 64;
+  std::vector<double> base_;
+  std::vector<double> apex_x_;
+  std::vector<double> apex_y_;
+  std::vector<Point_2d> half_base_;
+  std::vector<Point_2d> apex_;
+  // Points as x, y: the position of every vertex id, then a partial sum per
+  // vertex id for the base vertices that two triangles of one level share.
+  // Point i starts at 2 i, the offset that steps_ store.
+  std::vector<double> state_;
   Polygon_2d output_;
 };
 

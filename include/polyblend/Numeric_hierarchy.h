@@ -10,6 +10,7 @@
 #include <polyblend/Point_2d.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace polyblend {
@@ -22,9 +23,9 @@ class Blender;
 ///
 /// Triangles are stored flat in reconstruction order, the root first and then
 /// the levels from the top down to level 1 (within a level, latest removal
-/// first), with the per-shape data of one triangle next to each other in
-/// structure-of-arrays columns, so that a frame of the blend streams through
-/// the arrays. Accessors take topology triangle indices; `slot` and
+/// first), two consecutive slots per record and shape, so that a frame of
+/// the blend streams through the records and computes two triangles at a
+/// time. Accessors take topology triangle indices; `slot` and
 /// `reconstruction_order` translate.
 class Numeric_hierarchy {
  public:
@@ -60,17 +61,34 @@ class Numeric_hierarchy {
   /// Length of the leg from w to the detail vertex v.
   double leg_q(std::size_t t, std::size_t s) const;
   /// Whether the detail vertex lies left of u -> w (collinear counts as left).
-  bool apex_left(std::size_t t, std::size_t s) const { return apex_left_[cell(t, s)] != 0; }
+  bool apex_left(std::size_t t, std::size_t s) const {
+    return pairs_[slot_[t] / 2 * shape_count() + s].left[slot_[t] % 2] != 0;
+  }
   /// The angle of the base edge minus that of the parent's base edge (root:
   /// minus the x axis), wrapped to (-pi, pi].
-  double relative_angle(std::size_t t, std::size_t s) const { return angle_[cell(t, s)]; }
+  double relative_angle(std::size_t t, std::size_t s) const { return field(&Slot_pair::angle, t, s); }
   /// The midpoint of the root's base edge in shape `s`.
   const Point_2d& root_base_midpoint(std::size_t s) const { return root_midpoint_[s]; }
 
  private:
   friend class Blender;
 
-  std::size_t cell(std::size_t t, std::size_t s) const { return slot_[t] * shape_count() + s; }
+  // One shape's triangles in the slots 2p and 2p + 1, each field as
+  // {slot 2p, slot 2p + 1}: the excesses (internal/blend_triangle.h), all
+  // bits set if the apex is left of the base (or on its line) and none if
+  // right, and the relative angle. A padding slot after an odd last slot
+  // holds zeros.
+  struct alignas(16) Slot_pair {
+    double at_apex[2] = {0.0, 0.0};
+    double at_start[2] = {0.0, 0.0};
+    double at_end[2] = {0.0, 0.0};
+    std::uint64_t left[2] = {0, 0};
+    double angle[2] = {0.0, 0.0};
+  };
+
+  double field(const double (Slot_pair::*f)[2], std::size_t t, std::size_t s) const {
+    return (pairs_[slot_[t] / 2 * shape_count() + s].*f)[slot_[t] % 2];
+  }
   void check_points() const;
   void check_topology() const;
   void lay_out_slots();
@@ -89,13 +107,11 @@ class Numeric_hierarchy {
   // Slots of level L are [level_first_slot_[L], level_first_slot_[L - 1]).
   std::vector<std::size_t> level_first_slot_;
 
-  // Per slot and shape, at slot * n + s: the triangle's excesses
-  // (internal/blend_triangle.h), side and relative angle.
-  std::vector<double> at_apex_;
-  std::vector<double> at_start_;
-  std::vector<double> at_end_;
-  std::vector<double> angle_;
-  std::vector<unsigned char> apex_left_;
+  // Per pair of slots p and shape s, at p * n + s.
+  std::vector<Slot_pair> pairs_;
+  // Per pair of slots: 1 if in both no two shapes' relative angles differ by
+  // more than pi, so that the blend need not wrap their differences.
+  std::vector<unsigned char> close_angles_;
 
   std::vector<Point_2d> root_midpoint_;
 };

@@ -26,12 +26,24 @@ namespace internal {
 /// pi as the nearest double.
 constexpr double pi = 3.14159265358979323846;
 
+/// The blend formulas below are templates over the number type V: double
+/// for one triangle (`blend_triangle`), or lanes that hold the same quantity
+/// of several triangles side by side (the frame, src/Blender.cpp). Lanes
+/// provide the same operations, a comparison gives a lane mask, `select`
+/// picks by it; both compute the same results.
+inline double select(bool c, double a, double b) { return c ? a : b; }
+/// `a` where `c` holds, else 0.
+inline double where(bool c, double a) { return c ? a : 0.0; }
+/// 0 where `c` holds, else `a`.
+inline double where_not(bool c, double a) { return c ? 0.0 : a; }
+
 /// `a` wrapped to (-pi, pi]. One step only: `a` must lie in (-3 pi, 3 pi],
-/// as the sum or difference of two wrapped angles does.
-inline double wrap_angle(double a) {
-  if (a > pi) return a - 2 * pi;
-  if (a <= -pi) return a + 2 * pi;
-  return a;
+/// as the sum or difference of two wrapped angles does. Both candidates are
+/// computed and one is selected, without a branch and with a short
+/// dependency chain: placed directions are a chain of these.
+template <class V>
+inline V wrap_angle(V a) {
+  return select(a > pi, a - 2 * pi, select(a <= -pi, a + 2 * pi, a));
 }
 
 /// |a| + |c| - |a - c| for the two edge vectors a, c leaving one corner of a
@@ -73,40 +85,122 @@ inline Triangle_measure measure_triangle(const Point_2d& u, const Point_2d& v, c
 }
 
 /// Weighted sums of the excesses of the triangles of one side group.
+template <class V>
 struct Excess_sums {
-  double at_apex = 0.0;
-  double at_start = 0.0;
-  double at_end = 0.0;
+  V at_apex = 0.0;
+  V at_start = 0.0;
+  V at_end = 0.0;
+};
+
+/// A vector (x, y).
+template <class V>
+struct Offset {
+  V x = 0.0;
+  V y = 0.0;
 };
 
 /// A triangle in its local frame: the base runs from (-base/2, 0) to
 /// (base/2, 0), the apex is at `apex`.
-struct Local_triangle {
-  double base = 0.0;
-  Point_2d apex;
+template <class V>
+struct Local_shape {
+  V base = 0.0;
+  Offset<V> apex;
 };
 
-/// The triangle with the excesses `d`, apex above the base. Every formula is
-/// homogeneous of degree 1, so unnormalised sums of total weight W give the
-/// group's average triangle scaled by W, and an empty group gives zero.
-inline Local_triangle upper_triangle(const Excess_sums& d) {
-  const double base = 0.5 * (d.at_start + d.at_end);
-  if (base == 0) return {0.0, {0.0, 0.5 * d.at_apex}};
-  const double perimeter = d.at_apex + d.at_start + d.at_end;
+/// The triangle with the excesses `d`, apex above the base, given its base
+/// length, whether that is 0, and a quarter of its reciprocal (of 1 when
+/// flat). Every formula is homogeneous of degree 1, so unnormalised sums of
+/// total weight W give the group's average triangle scaled by W, and an
+/// empty group gives zero. A base of 0 (both base excesses 0) puts the apex
+/// at half the apex excess: the Heron height and the apex x are 0 then.
+template <class V, class Mask>
+inline Local_shape<V> upper_triangle(const Excess_sums<V>& d, V base, Mask flat, V quarter_reciprocal) {
+  using std::sqrt;
+  const V perimeter = d.at_apex + d.at_start + d.at_end;
   // Heron: 16 area^2 = perimeter * product of the excesses; height = 2 area / base.
-  const double height = std::sqrt(perimeter * d.at_apex * d.at_start * d.at_end) / (2 * base);
+  const V height = sqrt(perimeter * d.at_apex * d.at_start * d.at_end) * (2.0 * quarter_reciprocal);
   // (p^2 - q^2) / (2 b) with p - q = (at_start - at_end) / 2 and p + q = b + at_apex.
-  const double x = (d.at_start - d.at_end) * (base + d.at_apex) / (4 * base);
-  return {base, {x, height}};
+  const V x = (d.at_start - d.at_end) * (base + d.at_apex) * quarter_reciprocal;
+  return {base, {x, height + where(flat, 0.5 * d.at_apex)}};
 }
 
 /// Paper Fig. 8: the left group's triangle (apex up) and the right group's
 /// (apex down), each already scaled by its group's total weight, added: base
 /// lengths and apex positions are averaged, so the apex of a blend between
-/// mirrored triangles passes through the base line.
-inline Local_triangle mix_sides(const Excess_sums& left, const Excess_sums& right) {
-  const Local_triangle l = upper_triangle(left), r = upper_triangle(right);
+/// mirrored triangles passes through the base line. Without branches: a
+/// flat base divides by 1 instead.
+template <class V>
+inline Local_shape<V> mix_sides(const Excess_sums<V>& left, const Excess_sums<V>& right) {
+  const V base_l = 0.5 * (left.at_start + left.at_end), base_r = 0.5 * (right.at_start + right.at_end);
+  const auto flat_l = base_l == V(0.0), flat_r = base_r == V(0.0);
+  const V divisor_l = base_l + where(flat_l, V(1.0)), divisor_r = base_r + where(flat_r, V(1.0));
+  // One division serves both groups: 1 / b_l = b_r / (b_l b_r) and vice versa.
+  const V quarter = 0.25 / (divisor_l * divisor_r);
+  const Local_shape<V> l = upper_triangle(left, base_l, flat_l, quarter * divisor_r);
+  const Local_shape<V> r = upper_triangle(right, base_r, flat_r, quarter * divisor_l);
   return {l.base + r.base, {l.apex.x + r.apex.x, l.apex.y - r.apex.y}};
+}
+
+/// The data of one shape's triangle: its normalised weight, whether its apex
+/// is left of the base (or on its line), its excesses and its relative angle.
+template <class V, class Mask>
+struct Shape_sample {
+  V weight;
+  Mask left;
+  V at_apex, at_start, at_end, angle;
+};
+
+/// A blended triangle and its blended relative angle.
+template <class V>
+struct Blended {
+  Local_shape<V> shape;
+  V angle = 0.0;
+};
+
+/// The heaviest of `n` shapes with the weights w[0], w[stride], ... (the
+/// first on a tie): the blend averages the angles around its angle.
+inline std::size_t heaviest_shape(std::size_t n, const double* w, std::size_t stride = 1) {
+  std::size_t heaviest = 0;
+  for (std::size_t s = 1; s < n; ++s)
+    if (w[s * stride] > w[heaviest * stride]) heaviest = s;
+  return heaviest;
+}
+
+/// Blends the triangles of `n` shapes, `sample(s)` giving shape s. The
+/// angles are averaged around the angle phi_ref of the heaviest shape,
+/// phi_ref + sum_s w_s wrap(phi_s - phi_ref), so that angles near +-pi do not
+/// cancel. `n` may be a compile-time constant, which unrolls the loop. With
+/// `wrap` false the caller knows that no difference phi_s - phi_ref leaves
+/// (-pi, pi], so wrapping it would not change it.
+template <bool wrap = true, class V, class Count, class Sample>
+inline Blended<V> blend_samples(Count n, const Sample& sample, V ref_angle) {
+  // The terms of one shape; the sums start with those of shape 0.
+  struct Terms {
+    Excess_sums<V> left, right;
+    V turn;
+  };
+  const auto terms = [&](std::size_t s) {
+    const auto x = sample(s);
+    const V apex = x.weight * x.at_apex, start = x.weight * x.at_start, end = x.weight * x.at_end;
+    const V difference = x.angle - ref_angle;
+    V turn = difference;
+    if constexpr (wrap) turn = wrap_angle(difference);
+    return Terms{{where(x.left, apex), where(x.left, start), where(x.left, end)},
+                 {where_not(x.left, apex), where_not(x.left, start), where_not(x.left, end)},
+                 x.weight * turn};
+  };
+  Terms sum = terms(0);
+  for (std::size_t s = 1; s < n; ++s) {
+    const Terms t = terms(s);
+    sum.left.at_apex += t.left.at_apex;
+    sum.left.at_start += t.left.at_start;
+    sum.left.at_end += t.left.at_end;
+    sum.right.at_apex += t.right.at_apex;
+    sum.right.at_start += t.right.at_start;
+    sum.right.at_end += t.right.at_end;
+    sum.turn += t.turn;
+  }
+  return {mix_sides(sum.left, sum.right), ref_angle + sum.turn};
 }
 
 /// The per-shape data of one triangle, one entry per shape in each array.
@@ -118,33 +212,15 @@ struct Triangle_columns {
   const unsigned char* apex_left;
 };
 
-/// The blended triangle and its blended relative angle.
-struct Blended_triangle {
-  Local_triangle shape;
-  double angle = 0.0;
-};
+using Local_triangle = Local_shape<double>;
+using Blended_triangle = Blended<double>;
 
 /// Blends the triangles of `n` shapes with the normalised weights `w`.
-/// The angles are averaged around the heaviest shape's (the first on a tie),
-/// phi_ref + sum_s w_s wrap(phi_s - phi_ref), so angles near +-pi do not cancel.
 inline Blended_triangle blend_triangle(std::size_t n, const double* w, const Triangle_columns& c) {
-  std::size_t ref = 0;
-  for (std::size_t s = 1; s < n; ++s)
-    if (w[s] > w[ref]) ref = s;
-  const double ref_angle = c.angle[ref];
-  Excess_sums left, right;
-  double turn = 0.0;
-  for (std::size_t s = 0; s < n; ++s) {
-    const double wl = c.apex_left[s] ? w[s] : 0.0, wr = w[s] - wl;
-    left.at_apex += wl * c.at_apex[s];
-    left.at_start += wl * c.at_start[s];
-    left.at_end += wl * c.at_end[s];
-    right.at_apex += wr * c.at_apex[s];
-    right.at_start += wr * c.at_start[s];
-    right.at_end += wr * c.at_end[s];
-    turn += w[s] * wrap_angle(c.angle[s] - ref_angle);
-  }
-  return {mix_sides(left, right), ref_angle + turn};
+  const auto sample = [&](std::size_t s) {
+    return Shape_sample<double, bool>{w[s], c.apex_left[s] != 0, c.at_apex[s], c.at_start[s], c.at_end[s], c.angle[s]};
+  };
+  return blend_samples(n, sample, c.angle[heaviest_shape(n, w)]);
 }
 
 }  // namespace internal
