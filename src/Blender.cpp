@@ -23,7 +23,6 @@ namespace internal {
 // addressed at even indices or as Point_2d.
 class Lanes {
  public:
-  Lanes() : v_(_mm_setzero_pd()) {}
   Lanes(double x) : v_(_mm_set1_pd(x)) {}  // implicit: constants mix with lanes
   explicit Lanes(__m128d v) : v_(v) {}
   static Lanes load(const double* p) { return Lanes(_mm_load_pd(p)); }
@@ -59,10 +58,9 @@ inline Lanes operator-(Lanes a, Lanes b) { return Lanes(_mm_sub_pd(a.v(), b.v())
 inline Lanes operator*(Lanes a, Lanes b) { return Lanes(_mm_mul_pd(a.v(), b.v())); }
 inline Lanes operator/(Lanes a, Lanes b) { return Lanes(_mm_div_pd(a.v(), b.v())); }
 inline Lane_mask operator>(Lanes a, Lanes b) { return {_mm_cmpgt_pd(a.v(), b.v())}; }
-inline Lane_mask operator<(Lanes a, Lanes b) { return {_mm_cmplt_pd(a.v(), b.v())}; }
 inline Lane_mask operator<=(Lanes a, Lanes b) { return {_mm_cmple_pd(a.v(), b.v())}; }
 inline Lane_mask operator==(Lanes a, Lanes b) { return {_mm_cmpeq_pd(a.v(), b.v())}; }
-inline Lane_mask operator!(Lane_mask a) { return {_mm_xor_pd(a.m, _mm_castsi128_pd(_mm_set1_epi32(-1)))}; }
+inline Lane_mask operator!=(Lanes a, Lanes b) { return {_mm_cmpneq_pd(a.v(), b.v())}; }
 inline Lanes select(Lane_mask c, Lanes a, Lanes b) {
   return Lanes(_mm_or_pd(_mm_and_pd(c.m, a.v()), _mm_andnot_pd(c.m, b.v())));
 }
@@ -123,19 +121,14 @@ double checked_weight_sum(const std::vector<double>& weights, std::size_t n) {
   return checked_weight_sum(weights.data(), n, npos);
 }
 
-// The polynomial with the N coefficients `c` (lowest degree first) at z,
-// given z, z^2, z^4, ... in `powers`, by Estrin's scheme: neighbouring terms
-// pair up with z, the pairs with z^2, and so on, so that the dependency chain
-// is logarithmic in N, not linear.
-template <std::size_t N>
-inline Lanes polynomial(const double (&c)[N], const Lanes* powers) {
-  Lanes terms[N];
-  for (std::size_t i = 0; i < N; ++i) terms[i] = c[i];
-  for (std::size_t m = N, level = 0; m > 1; m = (m + 1) / 2, ++level) {
-    for (std::size_t i = 0; 2 * i + 1 < m; ++i) terms[i] = terms[2 * i] + powers[level] * terms[2 * i + 1];
-    if (m % 2 == 1) terms[m / 2] = terms[m - 1];
-  }
-  return terms[0];
+// The polynomial with the coefficients `c` (lowest degree first) at z, given
+// z, z^2, z^4 and z^8, by Estrin's scheme: neighbouring terms pair up with z,
+// the pairs with z^2, and so on, so that the dependency chain is short.
+inline Lanes polynomial(const double (&c)[9], const Lanes (&powers)[4]) {
+  const Lanes z = powers[0], z2 = powers[1], z4 = powers[2], z8 = powers[3];
+  const Lanes low = (c[0] + z * c[1]) + z2 * (c[2] + z * c[3]);
+  const Lanes high = (c[4] + z * c[5]) + z2 * (c[6] + z * c[7]);
+  return (low + z4 * high) + z8 * c[8];
 }
 
 // cos and sin of two angles in (-pi, pi], to about 4e-16: the libm pair
@@ -170,7 +163,7 @@ inline internal::Offset<Lanes> unit_vectors(Lanes a) {
   const Lanes q = internal::truncated(a * one_over_pi + internal::signed_half(a));
   const Lanes r = (a - q * pi_high) - q * pi_low, z = r * r, z2 = z * z, z4 = z2 * z2;
   const Lanes powers[] = {z, z2, z4, z4 * z4};
-  const internal::Lane_mask odd = !(q == 0.0);
+  const internal::Lane_mask odd = q != 0.0;
   return {negate_where(odd, polynomial(cosine, powers)), negate_where(odd, r * polynomial(sine, powers))};
 }
 
@@ -266,6 +259,7 @@ void Blender::plan_steps() {
 // and the results do not change, but independent placements follow each
 // other and their waits overlap.
 void Blender::plan_placement_order() {
+  static_assert(block % 2 == 0 && block <= 256, "blocks hold whole pairs, their slots fit a byte");
   const std::size_t count = hierarchy_->triangle_count();
   place_order_.resize(count);
   // Per point of state_: the depth of its last writer and of its deepest
@@ -424,7 +418,8 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
     Lanes half = Lanes::load(half_base[i]), apex = Lanes::load(apex_vector[i]);
     if constexpr (scaled) {
       const double ws = f.scaling[(first + i) * f.scaling_stride];
-      if (ws != 0 && base[i] > 0) alpha = (1 - ws) + ws * edge_length(e0, e1) / base[i];
+      // ws / b does not wait for the positions, the edge length does.
+      if (ws != 0 && base[i] > 0) alpha = (1 - ws) + ws / base[i] * edge_length(e0, e1);
       half = alpha * half;
       apex = alpha * apex;
     }
@@ -441,7 +436,8 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
       const Numeric_hierarchy& h = *hierarchy_;
       const std::size_t t = h.order_[first + i];
       trace->triangles.push_back({t, h.topology().triangles()[t].level, {{e0.point(), e1.point()}},
-                                  {{(mid - half).point(), (mid + half).point()}}, (mid + apex).point(), base[i], alpha});
+                                  {{(mid - half).point(), (mid + half).point()}}, (mid + apex).point(), base[i],
+                                  alpha});
     }
   }
 }
@@ -464,8 +460,9 @@ void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end
 template <bool traced>
 void Blender::reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   if constexpr (traced) trace->triangles.clear();
-  const std::size_t end = hierarchy_->level_first_slot_[stop_level];
-  with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, std::max<std::size_t>(end, 1), trace); });
+  // The root is placed even when the reconstruction stops at its level.
+  const std::size_t end = std::max<std::size_t>(hierarchy_->level_first_slot_[stop_level], 1);
+  with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, end, trace); });
 }
 
 const Polygon_2d& Blender::output() {

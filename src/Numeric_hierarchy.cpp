@@ -133,15 +133,18 @@ void Numeric_hierarchy::measure_triangles() {
 }
 
 double Numeric_hierarchy::base_length(std::size_t t, std::size_t s) const {
-  return 0.5 * (field(&Slot_pair::at_start, t, s) + field(&Slot_pair::at_end, t, s));
+  const Slot_pair& r = record(t, s);
+  return 0.5 * (r.at_start[lane(t)] + r.at_end[lane(t)]);
 }
 
 double Numeric_hierarchy::leg_p(std::size_t t, std::size_t s) const {
-  return 0.5 * (field(&Slot_pair::at_apex, t, s) + field(&Slot_pair::at_start, t, s));
+  const Slot_pair& r = record(t, s);
+  return 0.5 * (r.at_apex[lane(t)] + r.at_start[lane(t)]);
 }
 
 double Numeric_hierarchy::leg_q(std::size_t t, std::size_t s) const {
-  return 0.5 * (field(&Slot_pair::at_apex, t, s) + field(&Slot_pair::at_end, t, s));
+  const Slot_pair& r = record(t, s);
+  return 0.5 * (r.at_apex[lane(t)] + r.at_end[lane(t)]);
 }
 
 }  // namespace polyblend

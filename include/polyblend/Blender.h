@@ -151,7 +151,7 @@ class Blender {
   std::vector<double> direction_;
   // A block of slots at a time: the blended base and apex, then the base's
   // half and the apex as placed vectors (scale 1, turned to the direction).
-  static constexpr std::size_t block = 64;
+  static constexpr std::size_t block = 128;
   std::vector<double> base_;
   std::vector<double> apex_x_;
   std::vector<double> apex_y_;

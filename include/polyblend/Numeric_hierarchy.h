@@ -61,12 +61,10 @@ class Numeric_hierarchy {
   /// Length of the leg from w to the detail vertex v.
   double leg_q(std::size_t t, std::size_t s) const;
   /// Whether the detail vertex lies left of u -> w (collinear counts as left).
-  bool apex_left(std::size_t t, std::size_t s) const {
-    return pairs_[slot_[t] / 2 * shape_count() + s].left[slot_[t] % 2] != 0;
-  }
+  bool apex_left(std::size_t t, std::size_t s) const { return record(t, s).left[lane(t)] != 0; }
   /// The angle of the base edge minus that of the parent's base edge (root:
   /// minus the x axis), wrapped to (-pi, pi].
-  double relative_angle(std::size_t t, std::size_t s) const { return field(&Slot_pair::angle, t, s); }
+  double relative_angle(std::size_t t, std::size_t s) const { return record(t, s).angle[lane(t)]; }
   /// The midpoint of the root's base edge in shape `s`.
   const Point_2d& root_base_midpoint(std::size_t s) const { return root_midpoint_[s]; }
 
@@ -86,9 +84,9 @@ class Numeric_hierarchy {
     double angle[2] = {0.0, 0.0};
   };
 
-  double field(const double (Slot_pair::*f)[2], std::size_t t, std::size_t s) const {
-    return (pairs_[slot_[t] / 2 * shape_count() + s].*f)[slot_[t] % 2];
-  }
+  // The record of topology triangle t and shape s, and t's side of it.
+  const Slot_pair& record(std::size_t t, std::size_t s) const { return pairs_[slot_[t] / 2 * shape_count() + s]; }
+  std::size_t lane(std::size_t t) const { return slot_[t] % 2; }
   void check_points() const;
   void check_topology() const;
   void lay_out_slots();

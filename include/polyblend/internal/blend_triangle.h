@@ -38,9 +38,9 @@ inline double where(bool c, double a) { return c ? a : 0.0; }
 inline double where_not(bool c, double a) { return c ? 0.0 : a; }
 
 /// `a` wrapped to (-pi, pi]. One step only: `a` must lie in (-3 pi, 3 pi],
-/// as the sum or difference of two wrapped angles does. Both candidates are
-/// computed and one is selected, without a branch and with a short
-/// dependency chain: placed directions are a chain of these.
+/// as the sum or difference of two wrapped angles does. A selection among
+/// candidates computed beforehand: lanes evaluate it without branches, and
+/// the placed directions, a chain of wraps, wait on few operations.
 template <class V>
 inline V wrap_angle(V a) {
   return select(a > pi, a - 2 * pi, select(a <= -pi, a + 2 * pi, a));
@@ -127,8 +127,8 @@ inline Local_shape<V> upper_triangle(const Excess_sums<V>& d, V base, Mask flat,
 /// Paper Fig. 8: the left group's triangle (apex up) and the right group's
 /// (apex down), each already scaled by its group's total weight, added: base
 /// lengths and apex positions are averaged, so the apex of a blend between
-/// mirrored triangles passes through the base line. Without branches: a
-/// flat base divides by 1 instead.
+/// mirrored triangles passes through the base line. A flat base divides by 1
+/// instead, without a branch.
 template <class V>
 inline Local_shape<V> mix_sides(const Excess_sums<V>& left, const Excess_sums<V>& right) {
   const V base_l = 0.5 * (left.at_start + left.at_end), base_r = 0.5 * (right.at_start + right.at_end);
@@ -212,7 +212,6 @@ struct Triangle_columns {
   const unsigned char* apex_left;
 };
 
-using Local_triangle = Local_shape<double>;
 using Blended_triangle = Blended<double>;
 
 /// Blends the triangles of `n` shapes with the normalised weights `w`.
