@@ -43,6 +43,9 @@ add_library(polyblend
   src/Weight_field.cpp
   src/io/blend_spec.cpp
   src/check_simple.cpp
+  src/exact_segments.cpp
+  src/Simplicity_sweep.cpp
+  src/Level_repair.cpp
   src/io/wkt_reader.cpp
   src/io/svg_path.cpp
 )

@@ -1,5 +1,6 @@
 #include <polyblend/Blender.h>
 #include <polyblend/Invalid_input.h>
+#include <polyblend/internal/Level_repair.h>
 #include <polyblend/internal/blend_triangle.h>
 
 #include <emmintrin.h>
@@ -200,8 +201,10 @@ Triangle_weights Triangle_weights::uniform(const Numeric_hierarchy& h, const std
   return out;
 }
 
-Blender::Blender(const Numeric_hierarchy& hierarchy)
+Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& options)
     : hierarchy_(&hierarchy),
+      options_(options),
+      repair_(options.repair ? std::make_unique<internal::Level_repair>(hierarchy) : nullptr),
       shape_weights_((hierarchy.triangle_count() + 1) / 2 * 2 * hierarchy.shape_count()),
       scaling_weights_(hierarchy.triangle_count()),
       direction_((hierarchy.triangle_count() + 1) / 2 * 2 + 1),
@@ -215,6 +218,10 @@ Blender::Blender(const Numeric_hierarchy& hierarchy)
   plan_steps();
   plan_placement_order();
 }
+
+Blender::Blender(Blender&&) noexcept = default;
+Blender& Blender::operator=(Blender&&) noexcept = default;
+Blender::~Blender() = default;
 
 // Levels are contiguous runs of slots, so the averaging of each level can be
 // decided per use: a base vertex used m times in its level collects its
@@ -391,13 +398,14 @@ void Blender::place_root(const Frame_weights& f, Blend_trace* trace) {
                                 {{start.point(), end.point()}}, apex.point(), base_[0], 1.0});
 }
 
-// The slots [first, first + size) of a block but the root, in placement
-// order (plan_placement_order); traced, in slot order. Every triangle reads
+// The slots [first + lo, first + hi) of a block, in placement order
+// (plan_placement_order) or in slot order (traced or repaired frames). Every triangle reads
 // the positions its level starts with (plan_steps); detail vertices of a
 // level are never its base vertices (removals of one level are not
 // adjacent), so they are written at once.
-template <bool traced, bool scaled>
-void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t size, Blend_trace* trace) {
+template <bool traced, bool scaled, bool in_slot_order>
+void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
+                          Blend_trace* trace) {
   // Local copies: the stores could otherwise alias the members.
   double* const state = state_.data();
   const double* const scales = scales_.data();
@@ -406,11 +414,13 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
   const Point_2d* const half_base = half_base_.data();
   const Point_2d* const apex_vector = apex_.data();
   const double* const base = base_.data();
-  // A level at which the reconstruction stops can end within the block.
-  const std::size_t listed = std::min(block, hierarchy_->triangle_count() - first);
-  for (std::size_t j = first == 0 ? 1 : 0; j < listed; ++j) {
-    const std::size_t i = traced ? j : order[j];
-    if (i >= size) continue;
+  // The order lists the whole block: a level at which the reconstruction
+  // stops can end within it.
+  const std::size_t from = in_slot_order ? lo : 0;
+  const std::size_t to = in_slot_order ? hi : std::min(block, hierarchy_->triangle_count() - first);
+  for (std::size_t j = from; j < to; ++j) {
+    const std::size_t i = in_slot_order ? j : order[j];
+    if (i < lo || i >= hi) continue;
     const Step& step = steps[i];
     const Lanes e0 = Lanes::load(state + step.start), e1 = Lanes::load(state + step.end);
     const Lanes ends = e0 + e1, mid = 0.5 * ends;
@@ -442,6 +452,15 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
   }
 }
 
+template <bool traced, bool in_slot_order>
+void Blender::place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
+                          Blend_trace* trace) {
+  if (f.scaling)
+    place_block<traced, true, in_slot_order>(f, first, lo, hi, trace);
+  else
+    place_block<traced, false, in_slot_order>(f, first, lo, hi, trace);
+}
+
 // Slots [0, end) in blocks: blend and direct a block, turn it, place it.
 template <bool traced, class Count>
 void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
@@ -450,11 +469,37 @@ void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end
     blend_block(f, n, first, size);
     turn_block(first, size);
     if (first == 0) place_root(f, trace);
-    if (f.scaling)
-      place_block<traced, true>(f, first, size, trace);
-    else
-      place_block<traced, false>(f, first, size, trace);
+    place_slots<traced, traced>(f, first, first == 0 ? 1 : 0, size, trace);
   }
+}
+
+// As reconstruct_slots, a level at a time in slot order, with the repair
+// after each level.
+template <bool traced, class Count>
+void Blender::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
+  const Numeric_hierarchy& h = *hierarchy_;
+  const auto& triangles = h.topology().triangles();
+  for (std::size_t first = 0; first < end; first += block) {
+    const std::size_t size = std::min(block, end - first);
+    blend_block(f, n, first, size);
+    turn_block(first, size);
+    std::size_t lo = 0;
+    if (first == 0) {
+      place_root(f, trace);
+      repair_->start(state_.data(), internal::heaviest_shape(h.shape_count(), f.shape, 2), report_);
+      lo = 1;
+    }
+    while (lo < size) {
+      const int level = triangles[h.order_[first + lo]].level;
+      const std::size_t level_end = h.level_first_slot_[level - 1];
+      const std::size_t hi = std::min(size, level_end - first);
+      if (first + lo == h.level_first_slot_[level]) repair_->begin_level(level, state_.data());
+      place_slots<traced, true>(f, first, lo, hi, trace);
+      if (first + hi == level_end) repair_->end_level(level, state_.data(), report_);
+      lo = hi;
+    }
+  }
+  repair_->finish(state_.data(), report_);
 }
 
 template <bool traced>
@@ -465,24 +510,55 @@ void Blender::reconstruct(const Frame_weights& f, int stop_level, Blend_trace* t
   with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, end, trace); });
 }
 
+template <bool traced>
+void Blender::reconstruct_repaired(const Frame_weights& f, int stop_level, Blend_trace* trace) {
+  if constexpr (traced) trace->triangles.clear();
+  const std::size_t end = std::max<std::size_t>(hierarchy_->level_first_slot_[stop_level], 1);
+  with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_repaired_slots<traced>(f, n, end, trace); });
+}
+
+// The plain reconstruction, and with repair on, when it leaves the polygon
+// of `stop_level` not simple, the repaired one.
+template <bool traced>
+void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) {
+  report_ = {};
+  reconstruct<traced>(f, stop_level, trace);
+  if (!repair_ || level_is_simple(stop_level)) return;
+  report_.repaired = true;
+  reconstruct_repaired<traced>(f, stop_level, trace);
+  report_.simple = level_is_simple(stop_level);
+}
+
+bool Blender::level_is_simple(int level) {
+  level_points_.clear();
+  const auto point = [&](std::size_t v) { return Point_2d{state_[2 * v], state_[2 * v + 1]}; };
+  if (level == 0)
+    for (std::size_t v = 0; v < hierarchy_->input_vertex_count(); ++v) level_points_.push_back(point(v));
+  else
+    for (Vertex_id v : hierarchy_->topology().polygon_at_level(level)) level_points_.push_back(point(v));
+  for (const Point_2d& p : level_points_)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  return sweep_.is_simple(level_points_.data(), level_points_.size());
+}
+
 const Polygon_2d& Blender::output() {
   for (std::size_t i = 0; i < output_.size(); ++i) output_[i] = {state_[2 * i], state_[2 * i + 1]};
   return output_;
 }
 
 const Polygon_2d& Blender::blend(const std::vector<double>& weights, bool scaling) {
-  reconstruct<false>(load(weights, scaling), 0, nullptr);
+  frame<false>(load(weights, scaling), 0, nullptr);
   return output();
 }
 
 const Polygon_2d& Blender::blend(const Triangle_weights& weights) {
-  reconstruct<false>(load(weights), 0, nullptr);
+  frame<false>(load(weights), 0, nullptr);
   return output();
 }
 
 const Polygon_2d& Blender::blend(const Triangle_weights& weights, Blend_trace& trace) {
   trace.triangles.reserve(hierarchy_->triangle_count());
-  reconstruct<true>(load(weights), 0, &trace);
+  frame<true>(load(weights), 0, &trace);
   return output();
 }
 
@@ -490,7 +566,7 @@ Level_polygon Blender::blend_level(const Triangle_weights& weights, int level) {
   const int top = hierarchy_->level_count();
   if (level < 0 || level > top)
     throw Invalid_input(npos, npos, "level " + std::to_string(level) + " is not in [0, " + std::to_string(top) + "]");
-  reconstruct<false>(load(weights), level, nullptr);
+  frame<false>(load(weights), level, nullptr);
   Level_polygon out;
   out.level = level;
   out.ids = hierarchy_->topology().polygon_at_level(level);
@@ -499,8 +575,9 @@ Level_polygon Blender::blend_level(const Triangle_weights& weights, int level) {
   return out;
 }
 
-Polygon_2d blend(const Numeric_hierarchy& h, const std::vector<double>& weights, bool scaling) {
-  Blender blender(h);
+Polygon_2d blend(const Numeric_hierarchy& h, const std::vector<double>& weights, bool scaling,
+                 const Blender_options& options) {
+  Blender blender(h, options);
   return blender.blend(weights, scaling);
 }
 

@@ -32,3 +32,4 @@ add_test(NAME installed_package_consumer
 polyblend_test(test_check_simple test_check_simple.cpp)
 polyblend_test(test_wkt_svg test_wkt_svg.cpp)
 polyblend_test(test_correspondence test_correspondence.cpp)
+polyblend_test(test_repair test_repair.cpp)

@@ -289,3 +289,18 @@ TEST_F(Cli, ShapesAreReadByExtension) {
   EXPECT_TRUE(contains(bad.output, "bad.wkt:1:")) << bad.output;
   EXPECT_EQ(run("check " + write("shape.txt", "4\n")).code, 2);
 }
+
+TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
+  const std::string set = data + "/sets/jet-spider-n300/";
+  const std::string shapes = set + "fa-jet-fighter-up.poly " + set + "fa-spider.poly";
+  ASSERT_EQ(run("blend " + shapes + " -w 0.5,0.5 -o " + path("plain.poly")).code, 0);
+  EXPECT_EQ(run("check " + path("plain.poly")).code, 1);
+  const Outcome repaired = run("blend " + shapes + " -w 0.5,0.5 --repair -o " + path("repaired.poly"));
+  ASSERT_EQ(repaired.code, 0) << repaired.output;
+  EXPECT_EQ(run("check " + path("repaired.poly")).code, 0);
+  const Outcome morph = run("morph " + specs + "dog-to-duck-via-turkey.json --frames 21 --repair -o " + path("m.svg"));
+  EXPECT_EQ(morph.code, 0) << morph.output;
+  const Outcome linear = run("blend " + shapes + " --method linear --repair -o " + path("l.poly"));
+  EXPECT_EQ(linear.code, 2);
+  EXPECT_TRUE(contains(linear.output, "hierarchical blends only")) << linear.output;
+}

@@ -10,13 +10,19 @@
 #include <polyblend/Hierarchy_topology.h>
 #include <polyblend/Numeric_hierarchy.h>
 #include <polyblend/Point_2d.h>
+#include <polyblend/internal/Simplicity_sweep.h>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace polyblend {
+
+namespace internal {
+class Level_repair;
+}
 
 /// The weights of one frame, per triangle of the hierarchy (topology
 /// triangle index t, n shapes): `shape[t * n + s]` is the weight of shape s
@@ -57,6 +63,27 @@ struct Level_polygon {
   Polygon_2d points;            ///< the blended position of each id
 };
 
+/// Optional settings of a Blender.
+struct Blender_options {
+  /// Self-intersection repair (paper 7.2, doc/blending.md): when a frame's
+  /// output is not simple, the frame is reconstructed again with every level
+  /// kept simple. A frame whose output is simple is returned unchanged.
+  bool repair = false;
+};
+
+/// What the self-intersection repair did in the last frame. The counts sum
+/// over the levels.
+struct Repair_report {
+  bool repaired = false;         ///< the plain output was not simple, so the levels were repaired
+  bool simple = true;            ///< the output is simple (exact check; checked only with repair on)
+  bool root_degenerate = false;  ///< the blended root was flat and took the heaviest shape's root shape
+  std::size_t base_vertices_pulled = 0;    ///< moved base vertices pulled back toward their previous positions
+  std::size_t detail_vertices_pulled = 0;  ///< detail vertices pulled toward their base edge
+  std::size_t drops_deferred = 0;  ///< inserted vertices kept below their level: dropping them would cross an edge
+  std::size_t deferred_drops_taken_over = 0;  ///< of those, replaced by a detail vertex of a finer level
+  std::size_t drops_left = 0;  ///< inserted vertices that could not be dropped at all: the output is not simple
+};
+
 /// Blends the shapes of a Numeric_hierarchy, which must outlive the Blender.
 ///
 /// Every triangle is blended from its shapes (edge lengths within each side
@@ -72,12 +99,19 @@ struct Level_polygon {
 class Blender {
  public:
   /// Sets up the buffers and the per-level bookkeeping for `hierarchy`.
-  explicit Blender(const Numeric_hierarchy& hierarchy);
+  explicit Blender(const Numeric_hierarchy& hierarchy, const Blender_options& options = {});
   /// A Blender keeps a reference: a temporary hierarchy would dangle.
-  explicit Blender(const Numeric_hierarchy&& hierarchy) = delete;
+  explicit Blender(const Numeric_hierarchy&& hierarchy, const Blender_options& options = {}) = delete;
+  Blender(Blender&&) noexcept;
+  Blender& operator=(Blender&&) noexcept;
+  ~Blender();
 
   /// The hierarchy this Blender blends.
   const Numeric_hierarchy& hierarchy() const noexcept { return *hierarchy_; }
+  /// The settings this Blender was made with.
+  const Blender_options& options() const noexcept { return options_; }
+  /// What the repair did in the last frame (all zero without repair).
+  const Repair_report& repair_report() const noexcept { return report_; }
 
   /// One frame with the same weights for every triangle: one weight per
   /// shape (>= 0, finite, positive sum; normalised) and full scaling
@@ -87,7 +121,8 @@ class Blender {
   const Polygon_2d& blend(const std::vector<double>& weights, bool scaling = false);
   /// One frame with per-triangle weights. Throws Invalid_input for refused weights.
   const Polygon_2d& blend(const Triangle_weights& weights);
-  /// As `blend(weights)`, recording every placement in `trace`.
+  /// As `blend(weights)`, recording every placement in `trace` (as placed,
+  /// before a repair moves them).
   const Polygon_2d& blend(const Triangle_weights& weights, Blend_trace& trace);
   /// The blended polygon of `level` (0 = the output, level_count() = the
   /// root): the reconstruction stops there. Allocates the result.
@@ -129,15 +164,29 @@ class Blender {
   void reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace);
   template <bool traced, class Count>
   void reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace);
+  template <bool traced>
+  void reconstruct_repaired(const Frame_weights& f, int stop_level, Blend_trace* trace);
+  template <bool traced, class Count>
+  void reconstruct_repaired_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace);
+  template <bool traced>
+  void frame(const Frame_weights& f, int stop_level, Blend_trace* trace);
+  bool level_is_simple(int level);
   template <class Count>
   void blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
   void turn_block(std::size_t first, std::size_t size);
   void place_root(const Frame_weights& f, Blend_trace* trace);
-  template <bool traced, bool scaled>
-  void place_block(const Frame_weights& f, std::size_t first, std::size_t size, Blend_trace* trace);
+  template <bool traced, bool in_slot_order>
+  void place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
+  template <bool traced, bool scaled, bool in_slot_order>
+  void place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
   const Polygon_2d& output();
 
   const Numeric_hierarchy* hierarchy_;
+  Blender_options options_;
+  std::unique_ptr<internal::Level_repair> repair_;  // with repair on
+  Repair_report report_;
+  internal::Simplicity_sweep sweep_;
+  std::vector<Point_2d> level_points_;  // a level polygon for the sweep
   std::vector<Step> steps_;  // per slot, a padding slot included
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
@@ -167,7 +216,8 @@ class Blender {
 /// Blends the shapes of `h` with one weight per shape (>= 0, finite,
 /// positive sum; normalised) for every triangle, with full scaling or none.
 /// Sets up a Blender for one frame; use a Blender for repeated frames.
-Polygon_2d blend(const Numeric_hierarchy& h, const std::vector<double>& weights, bool scaling = false);
+Polygon_2d blend(const Numeric_hierarchy& h, const std::vector<double>& weights, bool scaling = false,
+                 const Blender_options& options = {});
 
 /// The baseline: the weighted average of the input vertex coordinates, with
 /// the weights validated and normalised as for `blend`.

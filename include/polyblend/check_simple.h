@@ -24,7 +24,7 @@ struct Simplicity_report {
 /// `polygon` is simple: at least 3 vertices, and no two edges meet except
 /// consecutive edges at their shared vertex. Reports the meeting pair
 /// (i, j), i < j, that is smallest in lexicographic order. O(N log N + K)
-/// for K pairs of edges whose bounding boxes overlap.
+/// for K pairs of edges whose x ranges overlap (a small multiple of N for outlines).
 Simplicity_report check_simple(const Polygon_2d& polygon);
 
 }  // namespace polyblend

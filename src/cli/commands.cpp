@@ -261,14 +261,14 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
 // the propagated group information, and the buffers of one frame.
 class Spec_session {
  public:
-  Spec_session(const std::string& path, const Construction_flags& construction)
+  Spec_session(const std::string& path, const Construction_flags& construction, const Blender_options& options = {})
       : spec_(read_blend_spec(path)),
         inputs_(read_shapes(spec_.shapes)),
         hierarchy_(make_numeric_hierarchy(build<Epick_hierarchy_traits>(spec_.shapes, inputs_, construction))),
         field_(hierarchy_.topology(), vertex_groups(spec_), spec_.sigma, spec_.epsilon),
         tracks_(weight_tracks(spec_)),
         group_weights_(spec_.groups.size(), inputs_.size()),
-        blender_(hierarchy_) {}
+        blender_(hierarchy_, options) {}
 
   const Blend_spec& spec() const { return spec_; }
   const std::vector<Polygon_2d>& inputs() const { return inputs_; }
@@ -282,6 +282,7 @@ class Spec_session {
     return blender_.blend(triangle_weights_);
   }
   const Triangle_weights& triangle_weights() const { return triangle_weights_; }
+  const Repair_report& repair_report() const { return blender_.repair_report(); }
 
  private:
   Blend_spec spec_;
@@ -352,6 +353,17 @@ void write_weights_svg(const std::string& path, Spec_session& session, double t)
   canvas.save(path);
 }
 
+// Says on standard error what the repair of `what` could not do; false when
+// the output is not simple.
+bool report_repair(const Repair_report& r, const std::string& what) {
+  if (r.root_degenerate)
+    std::cerr << "polyblend: note: " << what << ": the blended root triangle was flat; it took the heaviest shape's\n";
+  if (r.simple) return true;
+  std::cerr << "polyblend: warning: " << what << " is not simple after repair: " << r.drops_left
+            << " refinement vertices could not be dropped (doc/blending.md)\n";
+  return false;
+}
+
 struct Picture_flags {
   std::string groups_svg, weights_svg;
   void add_to(CLI::App* sub) {
@@ -372,6 +384,7 @@ struct Blend_command {
   std::string hierarchy;
   std::vector<double> weights;
   bool scale = false;
+  bool repair = false;
   std::string method = "hierarchical";
   std::string output;
   Construction_flags construction;
@@ -400,10 +413,10 @@ struct Blend_command {
   int run_spec() const {
     if (!inputs.empty() || !hierarchy.empty() || !weights.empty())
       throw CLI::ValidationError("--spec", "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
-    Spec_session session(spec, construction);
+    Spec_session session(spec, construction, Blender_options{repair});
     write_polygon(output, session.frame(t), session.inputs());
     pictures.write(session, t);
-    return success;
+    return report_repair(session.repair_report(), "the blend") ? success : failure;
   }
 
   int run() const {
@@ -413,9 +426,11 @@ struct Blend_command {
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
     std::vector<double> w = weights;
     if (w.empty()) w.assign(h.shape_count(), 1.0);
+    if (repair && method == "linear") throw CLI::ValidationError("--repair", "repair works on hierarchical blends only");
     Polygon_2d blended;
+    Blender blender(h, Blender_options{repair});
     try {
-      blended = method == "linear" ? linear_blend(h, w) : blend(h, w, scale);
+      blended = method == "linear" ? linear_blend(h, w) : blender.blend(w, scale);
     } catch (const Invalid_input& e) {
       throw CLI::ValidationError("--weights", e.what());
     }
@@ -423,7 +438,7 @@ struct Blend_command {
     for (std::size_t s = 0; s < h.shape_count(); ++s)
       originals.emplace_back(h.points(s).begin(), h.points(s).begin() + h.input_vertex_count());
     write_polygon(output, blended, originals);
-    return success;
+    return report_repair(blender.repair_report(), "the blend") ? success : failure;
   }
 };
 
@@ -437,6 +452,7 @@ void add_blend(CLI::App& app, int& exit_code) {
   cmd->pictures.add_to(sub);
   sub->add_option("-w,--weights", cmd->weights, "One weight per shape, e.g. 0.5,0.3,0.2 (default: equal)")->delimiter(',');
   sub->add_flag("--scale", cmd->scale, "Scale every triangle to its current edge (paper Eq. 2 with w_s = 1)");
+  sub->add_flag("--repair", cmd->repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
   sub->add_option("--method", cmd->method, "hierarchical (default) or linear (weighted vertex average)")
       ->check(CLI::IsMember({"hierarchical", "linear"}));
   sub->add_option("-o,--output", cmd->output, "Output: .poly, .wkt or .svg (the inputs faint, the blend bold)")->required();
@@ -475,11 +491,12 @@ struct Morph_command {
   std::string output;
   std::size_t strip = 0;
   std::size_t frames = 0;
+  bool repair = false;
   Picture_flags pictures;
   Construction_flags construction;
 
   int run() const {
-    Spec_session session(spec_path, construction);
+    Spec_session session(spec_path, construction, Blender_options{repair});
     const std::string target = output.empty() ? session.spec().output : output;
     if (target.empty()) throw CLI::ValidationError("--output", "give -o (the spec names no output)");
     std::size_t count = strip ? strip : frames ? frames : session.spec().frames;
@@ -492,8 +509,10 @@ struct Morph_command {
       throw CLI::ValidationError("--output", "a morph goes to an animated .svg or to numbered frames (frames/%04d.png)");
     std::vector<Polygon_2d> all;
     const Progress_bar bar(count);
+    bool all_simple = true;
     for (std::size_t k = 0; k < count; ++k) {
       all.push_back(session.frame(static_cast<double>(k) / static_cast<double>(count - 1)));
+      all_simple &= report_repair(session.repair_report(), "frame " + std::to_string(k));
       bar.step(k + 1);
     }
     std::vector<Polygon_2d> view = session.inputs();
@@ -513,7 +532,7 @@ struct Morph_command {
     }
     pictures.write(session, 0.0);
     std::cout << "morph: " << count << " frames -> " << target << '\n';
-    return success;
+    return all_simple ? success : failure;
   }
 
   // A film strip like the paper's Fig. 11-13, every frame framed alike.
@@ -538,6 +557,7 @@ void add_morph(CLI::App& app, int& exit_code) {
                   "morph.svg (animated), frames/%04d.svg or frames/%04d.png (default: the spec's output)");
   sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(CLI::PositiveNumber);
   sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(CLI::PositiveNumber);
+  sub->add_flag("--repair", cmd->repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
   cmd->pictures.add_to(sub);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });

@@ -1,0 +1,26 @@
+// polyblend internals: exact predicates on double points, for the checks of
+// the numeric stage. Decided with CGAL's filtered exact arithmetic in src/,
+// so that this header, and the blend stage, include no CGAL.
+#ifndef POLYBLEND_INTERNAL_EXACT_SEGMENTS_H
+#define POLYBLEND_INTERNAL_EXACT_SEGMENTS_H
+
+#include <polyblend/Point_2d.h>
+
+namespace polyblend {
+namespace internal {
+
+/// The sign of the turn a -> b -> c: 1 left, -1 right, 0 collinear.
+int orientation(const Point_2d& a, const Point_2d& b, const Point_2d& c);
+
+/// Whether the edges a -> b and c -> d of one polygon meet anywhere but at
+/// the vertex that consecutive edges share: `b_is_c` when c -> d follows
+/// a -> b in the polygon, `d_is_a` when a -> b follows c -> d (both: the two
+/// edges of a 2-gon, which always meet). Consecutive edges meet when they
+/// fold back onto each other.
+bool polygon_edges_meet(const Point_2d& a, const Point_2d& b, const Point_2d& c, const Point_2d& d, bool b_is_c,
+                        bool d_is_a);
+
+}  // namespace internal
+}  // namespace polyblend
+
+#endif

@@ -1,0 +1,184 @@
+// Tests of the self-intersection repair (paper 7.2): repaired frames are
+// simple, frames that were simple are left alone, flat roots are handled.
+#include "test_support.h"
+
+#include <polyblend/Blender.h>
+#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/check_simple.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace polyblend;
+using polyblend_test::Epick;
+using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
+
+const Numeric_hierarchy& corpus_hierarchy(const std::string& set) {
+  static std::map<std::string, std::unique_ptr<Numeric_hierarchy>> cache;
+  std::unique_ptr<Numeric_hierarchy>& h = cache[set];
+  if (!h) h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set))));
+  return *h;
+}
+
+// Frame k of `count` of a morph through the shapes in order: weights move
+// linearly from each shape to the next.
+std::vector<double> morph_weights(std::size_t n, std::size_t k, std::size_t count) {
+  std::vector<double> w(n, 0.0);
+  const double along = static_cast<double>(k) * static_cast<double>(n - 1) / static_cast<double>(count - 1);
+  const std::size_t from = std::min(static_cast<std::size_t>(along), n - 2);
+  w[from] = 1 - (along - static_cast<double>(from));
+  w[from + 1] = along - static_cast<double>(from);
+  return w;
+}
+
+std::string describe(const Repair_report& r) {
+  return "repair: " + std::to_string(r.base_vertices_pulled) + " base, " + std::to_string(r.detail_vertices_pulled) +
+         " detail vertices pulled, " + std::to_string(r.drops_deferred) + " drops deferred, " +
+         std::to_string(r.deferred_drops_taken_over) + " taken over, " + std::to_string(r.drops_left) + " left" +
+         (r.root_degenerate ? ", flat root" : "");
+}
+
+bool same_bits(const Polygon_2d& a, const Polygon_2d& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Point_2d)) == 0;
+}
+
+class Repair_corpus : public ::testing::TestWithParam<std::string> {};
+
+// The guarantee: with repair, every frame of a morph is simple (exact check).
+TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
+  const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
+  Blender plain(h), repaired(h, Blender_options{true});
+  int plain_simple = 0, needed_repair = 0;
+  for (std::size_t k = 0; k < 101; ++k) {
+    const std::vector<double> w = morph_weights(h.shape_count(), k, 101);
+    const bool was_simple = check_simple(plain.blend(w)).simple;
+    plain_simple += was_simple;
+    const Simplicity_report report = check_simple(repaired.blend(w));
+    EXPECT_TRUE(report.simple) << "frame " << k << ": " << report.reason << "; " << describe(repaired.repair_report());
+    EXPECT_TRUE(repaired.repair_report().simple) << "frame " << k;
+    EXPECT_EQ(repaired.repair_report().repaired, !was_simple) << "frame " << k;
+    needed_repair += repaired.repair_report().repaired;
+  }
+  std::printf("[ info     ] %s: %d of 101 frames simple without repair, %d repaired\n", GetParam().c_str(),
+              plain_simple, needed_repair);
+}
+
+// A frame that was simple comes back unchanged, bit for bit.
+TEST_P(Repair_corpus, SimpleFramesAreLeftUnchanged) {
+  const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
+  Blender plain(h), repaired(h, Blender_options{true});
+  for (std::size_t k = 0; k < 101; k += 10) {
+    const std::vector<double> w = morph_weights(h.shape_count(), k, 101);
+    const Polygon_2d before = plain.blend(w);
+    if (!check_simple(before).simple) continue;
+    EXPECT_TRUE(same_bits(repaired.blend(w), before)) << "frame " << k;
+    EXPECT_FALSE(repaired.repair_report().repaired);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sets, Repair_corpus, ::testing::ValuesIn(polyblend_test::corpus_sets()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+// Paper Fig. 15: a blend of simple shapes that self-intersects, and the same
+// blend with repair, which is simple and differs from it.
+TEST(Repair, SelfIntersectingBlendBecomesSimple) {
+  const Numeric_hierarchy& h = corpus_hierarchy("jet-spider-n300");
+  Blender plain(h), repaired(h, Blender_options{true});
+  const std::vector<double> w = {0.5, 0.5};
+  const Polygon_2d before = plain.blend(w);
+  ASSERT_FALSE(check_simple(before).simple) << "the unrepaired blend is expected to self-intersect";
+  const Polygon_2d after = repaired.blend(w);
+  EXPECT_TRUE(check_simple(after).simple) << check_simple(after).reason;
+  const Repair_report& r = repaired.repair_report();
+  EXPECT_TRUE(r.repaired);
+  EXPECT_GT(r.base_vertices_pulled + r.detail_vertices_pulled, 0u);
+  EXPECT_FALSE(same_bits(before, after));
+  std::printf("[ info     ] jet-spider at (0.5, 0.5): %zu base and %zu detail vertices pulled back, "
+              "%zu drops deferred\n",
+              r.base_vertices_pulled, r.detail_vertices_pulled, r.drops_deferred);
+}
+
+// Hundreds of random sets of 2 and 3 CGAL random polygons, each blended at
+// several weights, with the size restriction off: every repaired blend is
+// simple. With it on, the refinement's inserted vertices cannot always be
+// dropped (doc/blending.md): the share is measured, and the report says so
+// whenever the output is not simple.
+void blend_random_sets(bool size_restriction, int& blends, int& repaired, int& simple) {
+  CGAL::Random random(20261214);
+  Compatible_hierarchy_options options;
+  options.size_restriction = size_restriction;
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t shapes = 2 + trial % 2, n = 8 + random.get_int(0, 40);
+    const Numeric_hierarchy h =
+        make_numeric_hierarchy(Hierarchy(polyblend_test::random_set<Epick>(shapes, n, random), options));
+    Blender blender(h, Blender_options{true});
+    for (int mix = 0; mix < 4; ++mix) {
+      std::vector<double> w;
+      for (std::size_t s = 0; s < shapes; ++s) w.push_back(random.get_double(0.05, 1.0));
+      const Polygon_2d& out = blender.blend(w, mix % 2 == 1);
+      const Simplicity_report report = check_simple(out);
+      ++blends;
+      repaired += blender.repair_report().repaired;
+      simple += report.simple;
+      ASSERT_EQ(blender.repair_report().simple, report.simple) << "trial " << trial << ", mix " << mix;
+      if (!size_restriction)
+        ASSERT_TRUE(report.simple) << "trial " << trial << ", mix " << mix << ": " << report.reason << "; "
+                                   << describe(blender.repair_report());
+      else if (!report.simple)
+        ASSERT_GT(blender.repair_report().drops_left, 0u) << "trial " << trial << ", mix " << mix;
+    }
+  }
+}
+
+TEST(Repair, RandomSetsBlendToSimplePolygons) {
+  for (bool size_restriction : {false, true}) {
+    int blends = 0, repaired = 0, simple = 0;
+    blend_random_sets(size_restriction, blends, repaired, simple);
+    std::printf("[ info     ] size restriction %s: %d random blends, %d needed repair, %d simple after it\n",
+                size_restriction ? "on" : "off", blends, repaired, simple);
+    EXPECT_GT(repaired, 0);
+    if (!size_restriction) EXPECT_EQ(simple, blends);
+  }
+}
+
+// A shape and its mirror image, corresponded vertex to vertex: halfway every
+// triangle, the root included, is flat. The root takes the first shape's
+// root triangle and the repaired blend is simple.
+TEST(Repair, FlatRootTakesTheHeaviestShapesRoot) {
+  const Polygon_2d shape = read_poly(polyblend_test::data_dir() + "/sets/paper-bird-donkey-n200/mdi-bird.poly");
+  Polygon_2d mirrored;
+  for (const Point_2d& p : shape) mirrored.push_back({p.x, -p.y});
+  const Numeric_hierarchy h = make_numeric_hierarchy(
+      Hierarchy({polyblend_test::to_kernel<Epick>(shape), polyblend_test::to_kernel<Epick>(mirrored)}));
+  Blender plain(h), repaired(h, Blender_options{true});
+  ASSERT_FALSE(check_simple(plain.blend({0.5, 0.5})).simple);
+  const Polygon_2d& out = repaired.blend({0.5, 0.5});
+  EXPECT_TRUE(repaired.repair_report().root_degenerate);
+  EXPECT_TRUE(check_simple(out).simple) << check_simple(out).reason;
+}
+
+// Levels too: the blend of any level with repair is simple.
+TEST(Repair, EveryLevelIsSimpleWithRepair) {
+  const Numeric_hierarchy& h = corpus_hierarchy("jet-spider-n300");
+  Blender blender(h, Blender_options{true});
+  const Triangle_weights w = Triangle_weights::uniform(h, {0.5, 0.5});
+  for (int level = h.level_count(); level >= 0; level -= 37) {
+    const Level_polygon p = blender.blend_level(w, level);
+    EXPECT_TRUE(check_simple(p.points).simple) << "level " << level << ": " << check_simple(p.points).reason;
+  }
+}
+
+}  // namespace
