@@ -5,10 +5,13 @@
 //   void blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   void blend_frame_scaled(benchmark::State&, const Numeric_hierarchy&);
 //   void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+//   void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
+//   void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   } }
 //   benchmark::RegisterBenchmark("blend/<set>", polyblend::bench::blend_frame, std::cref(h));
 #include <polyblend/Blender.h>
 #include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/check_simple.h>
 
 #include <benchmark/benchmark.h>
 
@@ -39,9 +42,10 @@ void report(benchmark::State& state, const Numeric_hierarchy& h) {
   state.counters["triangles"] = static_cast<double>(h.triangle_count());
 }
 
-void run_blend_frames(benchmark::State& state, const Numeric_hierarchy& h, bool scaling) {
-  Blender blender(h);
-  const std::array<std::vector<double>, 8> frames = animation_weights(h.shape_count());
+template <std::size_t K>
+void run_blend_frames(benchmark::State& state, const Numeric_hierarchy& h, bool scaling,
+                      const std::array<std::vector<double>, K>& frames, Blender_options options = {}) {
+  Blender blender(h, options);
   std::size_t f = 0;
   for (auto _ : state) {
     const Polygon_2d& out = blender.blend(frames[f++ % frames.size()], scaling);
@@ -54,10 +58,35 @@ void run_blend_frames(benchmark::State& state, const Numeric_hierarchy& h, bool 
 }  // namespace
 
 /// One hierarchical blend frame (uniform weights, no scaling) per iteration.
-void blend_frame(benchmark::State& state, const Numeric_hierarchy& h) { run_blend_frames(state, h, false); }
+void blend_frame(benchmark::State& state, const Numeric_hierarchy& h) {
+  run_blend_frames(state, h, false, animation_weights(h.shape_count()));
+}
 
 /// One hierarchical blend frame with full scaling (w_s = 1) per iteration.
-void blend_frame_scaled(benchmark::State& state, const Numeric_hierarchy& h) { run_blend_frames(state, h, true); }
+void blend_frame_scaled(benchmark::State& state, const Numeric_hierarchy& h) {
+  run_blend_frames(state, h, true, animation_weights(h.shape_count()));
+}
+
+/// Frames that need no repair, with repair on or off: the animation's
+/// frames whose blends are simple, each shape alone where none is.
+void simple_blend_frame(benchmark::State& state, const Numeric_hierarchy& h, bool repair) {
+  std::array<std::vector<double>, 8> frames = animation_weights(h.shape_count());
+  Blender plain(h);
+  std::size_t simple = 0;
+  for (const std::vector<double>& w : frames)
+    if (check_simple(plain.blend(w)).simple) frames[simple++] = w;
+  for (std::size_t f = simple; f < frames.size(); ++f) {
+    frames[f].assign(h.shape_count(), 0.0);
+    frames[f][f % h.shape_count()] = 1.0;
+  }
+  run_blend_frames(state, h, false, frames, Blender_options{repair});
+}
+
+/// A frame that needs repair: equal weights.
+void repaired_blend_frame(benchmark::State& state, const Numeric_hierarchy& h) {
+  const std::array<std::vector<double>, 1> frames = {std::vector<double>(h.shape_count(), 1.0)};
+  run_blend_frames(state, h, false, frames, Blender_options{true});
+}
 
 /// One linear blend frame into a reused buffer per iteration.
 void linear_blend_frame(benchmark::State& state, const Numeric_hierarchy& h) {

@@ -17,6 +17,8 @@ namespace bench {
 void blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void morph_frame(benchmark::State&, const Numeric_hierarchy&);
+void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
+void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 
 namespace {
 
@@ -63,6 +65,12 @@ void register_corpus_benchmarks() {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_linear_blend/" + name).c_str(), linear_blend_frame, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend_simple_frames/" + name).c_str(), simple_blend_frame, std::cref(h), false)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend_repair_idle/" + name).c_str(), simple_blend_frame, std::cref(h), true)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend_repair_equal_weights/" + name).c_str(), repaired_blend_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_morph_frame/" + name).c_str(), morph_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
