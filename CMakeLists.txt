@@ -65,6 +65,18 @@ set_target_properties(polyblend_cli PROPERTIES OUTPUT_NAME polyblend)
 target_link_libraries(polyblend_cli PRIVATE polyblend CLI11::CLI11)
 target_compile_options(polyblend_cli PRIVATE -Wall -Wextra)
 
+# The manual: the pages in doc/ and the reference of the public headers,
+# built by Doxygen into the build directory (`cmake --build build --target doc`).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(POLYBLEND_DOXYFILE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile)
+  configure_file(doc/Doxyfile.in ${POLYBLEND_DOXYFILE} @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${POLYBLEND_DOXYFILE}
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_doxygen.cmake
+    COMMENT "Building the manual with Doxygen" VERBATIM)
+endif()
+
 # Installation: headers, library, CLI and the CMake package
 # (find_package(polyblend CONFIG) gives polyblend::polyblend).
 include(GNUInstallDirs)

@@ -32,3 +32,10 @@ add_test(NAME installed_package_consumer
 polyblend_test(test_check_simple test_check_simple.cpp)
 polyblend_test(test_wkt_svg test_wkt_svg.cpp)
 polyblend_test(test_correspondence test_correspondence.cpp)
+
+# Every public API item is documented and the pages have no broken references.
+if(TARGET doc)
+  add_test(NAME doc_has_no_warnings
+    COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${POLYBLEND_DOXYFILE}
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DFAIL_ON_WARNINGS=ON -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
+endif()

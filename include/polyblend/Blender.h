@@ -1,9 +1,10 @@
-// polyblend: the hierarchical blend (paper 6.2, 6.3) and the linear baseline.
-//
-// A Blender is set up once from a Numeric_hierarchy and then computes frames:
-// it blends every triangle of the hierarchy with the frame's weights and
-// reconstructs the blended polygon from the root down (doc/blending.md).
-// After set-up a frame allocates nothing.
+/// \file
+/// The hierarchical blend (paper 6.2, 6.3) and the linear baseline.
+///
+/// A Blender is set up once from a Numeric_hierarchy and then computes frames:
+/// it blends every triangle of the hierarchy with the frame's weights and
+/// reconstructs the blended polygon from the root down (doc/blending.md).
+/// After set-up a frame allocates nothing.
 #ifndef POLYBLEND_BLENDER_H
 #define POLYBLEND_BLENDER_H
 

@@ -1,5 +1,6 @@
-// polyblend: compatible hierarchical representations of n polygons
-// (Johan & Nishita 2003, sections 4 and 5), built with exact predicates.
+/// \file
+/// Compatible hierarchical representations of n polygons
+/// (Johan & Nishita 2003, sections 4 and 5), built with exact predicates.
 #ifndef POLYBLEND_COMPATIBLE_HIERARCHY_2_H
 #define POLYBLEND_COMPATIBLE_HIERARCHY_2_H
 
@@ -47,10 +48,10 @@ struct Compatible_hierarchy_options {
 
 /// What the construction did, beyond the topology.
 struct Construction_statistics {
-  std::size_t removals = 0;
-  std::size_t size_refinement_vertices = 0;
-  std::size_t forced_refinements = 0;   ///< corners cut (paper Fig. 7)
-  std::size_t forced_refinement_vertices = 0;
+  std::size_t removals = 0;                    ///< vertices removed, one triangle each
+  std::size_t size_refinement_vertices = 0;    ///< vertices inserted by the size restriction (paper 5.2)
+  std::size_t forced_refinements = 0;          ///< corners cut (paper Fig. 7)
+  std::size_t forced_refinement_vertices = 0;  ///< vertices inserted to cut those corners
   std::size_t rejected_insertions = 0;  ///< refinement points that failed the exact insertion test
   bool size_budget_exhausted = false;   ///< size refinement stopped at its budget
   double d_max = 0.0;                   ///< the d_max the size restriction used
@@ -70,9 +71,9 @@ struct Construction_statistics {
 template <class Traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>>
 class Compatible_hierarchy_2 {
  public:
-  using Traits_type = Traits;
-  using Point_2 = typename Traits::Point_2;
-  using Polygon = std::vector<Point_2>;
+  using Traits_type = Traits;                   ///< the geometric traits
+  using Point_2 = typename Traits::Point_2;     ///< the exact point type of the shapes
+  using Polygon = std::vector<Point_2>;         ///< a shape: its vertices in order, not closed
 
   /// Builds the hierarchies of `shapes`. Throws Invalid_input for shapes that
   /// are not simple polygons of the same vertex count (each may be CW or
@@ -85,13 +86,19 @@ class Compatible_hierarchy_2 {
   Compatible_hierarchy_2(Hierarchy_topology topology, std::vector<Polygon> points, const Traits& traits = Traits())
       : traits_(traits), topology_(std::move(topology)), points_(std::move(points)) {}
 
+  /// The traits the predicates come from.
   const Traits& traits() const { return traits_; }
+  /// The number n of shapes, all sharing one topology.
   std::size_t shape_count() const { return points_.size(); }
+  /// The events, triangles and levels, common to all shapes.
   const Hierarchy_topology& topology() const { return topology_; }
   /// All V points of shape s, indexed by vertex id.
   const Polygon& points(std::size_t s) const { return points_[s]; }
+  /// `points(s)` of every shape s, in shape order.
   const std::vector<Polygon>& all_points() const { return points_; }
+  /// Counts of the construction; all zero for a wrapped topology.
   const Construction_statistics& statistics() const { return statistics_; }
+  /// The number of removal levels; level `level_count()` is the root triangle.
   int level_count() const { return topology_.level_count(); }
 
   /// The polygon of shape s at a level (0 = the input, level_count() = root).
@@ -134,15 +141,20 @@ Numeric_hierarchy make_numeric_hierarchy(const Compatible_hierarchy_2<Traits>& h
   return Numeric_hierarchy(hierarchy.topology(), to_double_points(hierarchy));
 }
 
+/// The default traits: exact predicates, rounded refinement points; compiled into the library.
 using Epick_hierarchy_traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>;
+/// Exact predicates and exact refinement points (rational coordinates in hierarchy JSON); compiled into the library.
 using Epeck_hierarchy_traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_exact_constructions_kernel>;
 
+/// \cond
+// Compiled once in the library for the default traits.
 extern template class Compatible_hierarchy_2<Epick_hierarchy_traits>;
 extern template class Compatible_hierarchy_2<Epeck_hierarchy_traits>;
 extern template void validate_shapes<Epick_hierarchy_traits>(
     const std::vector<std::vector<Epick_hierarchy_traits::Point_2>>&, const Epick_hierarchy_traits&);
 extern template void validate_shapes<Epeck_hierarchy_traits>(
     const std::vector<std::vector<Epeck_hierarchy_traits::Point_2>>&, const Epeck_hierarchy_traits&);
+/// \endcond
 
 }  // namespace polyblend
 

@@ -1,10 +1,11 @@
-// polyblend: the shape-independent part of a compatible hierarchy.
-//
-// A hierarchy is the log of a construction: insertions of refinement
-// vertices and removals of vertices, shared by all shapes. Triangles, levels,
-// parents and the root follow from the events by the rules of doc/hierarchy.md;
-// `derive_topology` applies them, and the verifier compares a stored topology
-// against the derived one. No CGAL here: the numeric stage uses this too.
+/// \file
+/// The shape-independent part of a compatible hierarchy.
+///
+/// A hierarchy is the log of a construction: insertions of refinement
+/// vertices and removals of vertices, shared by all shapes. Triangles, levels,
+/// parents and the root follow from the events by the rules of doc/hierarchy.md;
+/// `derive_topology` applies them, and the verifier compares a stored topology
+/// against the derived one. No CGAL here: the numeric stage uses this too.
 #ifndef POLYBLEND_HIERARCHY_TOPOLOGY_H
 #define POLYBLEND_HIERARCHY_TOPOLOGY_H
 
@@ -23,19 +24,22 @@ using Vertex_id = std::uint32_t;
 
 /// One step of the construction log.
 struct Hierarchy_event {
+  /// A refinement vertex entering the polygon, or a vertex leaving it with its triangle.
   enum class Kind { insert, remove };
-  Kind kind = Kind::remove;
-  Vertex_id vertex = 0;
+  Kind kind = Kind::remove;  ///< what happens
+  Vertex_id vertex = 0;      ///< the vertex inserted or removed
   /// insert: the consecutive alive vertices the new vertex goes between.
   Vertex_id after = 0;
-  Vertex_id before = 0;
+  Vertex_id before = 0;      ///< insert: the successor of `after`; see `after`
   /// remove: the level of the triangle. insert: the level of the removal that
   /// follows it (an insertion belongs to the step of that removal).
   int level = 0;
 
+  /// Vertex v enters between the alive neighbours `after` and `before`.
   static Hierarchy_event insertion(Vertex_id v, Vertex_id after, Vertex_id before, int level) {
     return {Kind::insert, v, after, before, level};
   }
+  /// Vertex v leaves, making the triangle of `level` with its two neighbours.
   static Hierarchy_event removal(Vertex_id v, int level) { return {Kind::remove, v, 0, 0, level}; }
 };
 
@@ -43,12 +47,14 @@ struct Hierarchy_event {
 /// (from the detail vertex's predecessor to its successor), the level and the
 /// index of the parent triangle (`no_parent` for the root).
 struct Hierarchy_triangle {
+  /// The parent of the root.
   static constexpr std::size_t no_parent = static_cast<std::size_t>(-1);
-  Vertex_id detail = 0;
-  std::array<Vertex_id, 2> base{{0, 0}};
-  int level = 0;
-  std::size_t parent = no_parent;
+  Vertex_id detail = 0;                   ///< the removed vertex
+  std::array<Vertex_id, 2> base{{0, 0}};  ///< its predecessor and successor when it was removed
+  int level = 0;                          ///< the level of its removal
+  std::size_t parent = no_parent;         ///< the triangle whose removal later removes a base vertex (or the root)
 
+  /// All four members equal; the verifier compares stored triangles with derived ones.
   friend bool operator==(const Hierarchy_triangle& a, const Hierarchy_triangle& b) {
     return a.detail == b.detail && a.base == b.base && a.level == b.level && a.parent == b.parent;
   }
@@ -58,9 +64,12 @@ struct Hierarchy_triangle {
 /// order, ...). `event()` is the index of the offending event.
 class Topology_error : public std::runtime_error {
  public:
+  /// `what()` becomes "event E: reason".
   Topology_error(std::size_t event, const std::string& reason)
       : std::runtime_error("event " + std::to_string(event) + ": " + reason), event_(event), reason_(reason) {}
+  /// The index of the event that cannot be replayed.
   std::size_t event() const noexcept { return event_; }
+  /// Why, without the event index.
   const std::string& reason() const noexcept { return reason_; }
 
  private:
@@ -72,6 +81,7 @@ class Topology_error : public std::runtime_error {
 /// the triangles (one per removal, in event order, then the root).
 class Hierarchy_topology {
  public:
+  /// The empty topology, of no vertices.
   Hierarchy_topology() = default;
   /// Takes the parts as they are; `derive_topology` builds a consistent one.
   Hierarchy_topology(std::size_t input_vertex_count, std::size_t vertex_count, std::vector<Hierarchy_event> events,
@@ -81,10 +91,15 @@ class Hierarchy_topology {
         events_(std::move(events)),
         triangles_(std::move(triangles)) {}
 
+  /// N, the vertex count of every input shape.
   std::size_t input_vertex_count() const noexcept { return input_vertex_count_; }
+  /// V = N plus the inserted vertices: the size of every shape's point array.
   std::size_t vertex_count() const noexcept { return vertex_count_; }
+  /// The refinement vertices, ids N to V - 1.
   std::size_t inserted_vertex_count() const noexcept { return vertex_count_ - input_vertex_count_; }
+  /// The construction log, in order.
   const std::vector<Hierarchy_event>& events() const noexcept { return events_; }
+  /// One triangle per removal event, in event order, then the root.
   const std::vector<Hierarchy_triangle>& triangles() const noexcept { return triangles_; }
   /// Index of the root triangle (the last one).
   std::size_t root() const noexcept { return triangles_.empty() ? 0 : triangles_.size() - 1; }

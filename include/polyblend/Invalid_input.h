@@ -1,4 +1,5 @@
-// polyblend: typed errors.
+/// \file
+/// Typed errors.
 #ifndef POLYBLEND_INVALID_INPUT_H
 #define POLYBLEND_INVALID_INPUT_H
 
@@ -14,13 +15,18 @@ namespace polyblend {
 /// `reason()` says what is wrong; `what()` is the full one-line message.
 class Invalid_input : public std::invalid_argument {
  public:
+  /// The shape or vertex of a problem that concerns no single one.
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
+  /// `what()` becomes "shape S, vertex V: reason", leaving out the parts that are `npos`.
   Invalid_input(std::size_t shape, std::size_t vertex, const std::string& reason)
       : std::invalid_argument(compose(shape, vertex, reason)), shape_(shape), vertex_(vertex), reason_(reason) {}
 
+  /// The index of the offending shape in the input, or `npos`.
   std::size_t shape() const noexcept { return shape_; }
+  /// The index of the offending vertex in that shape, or `npos`.
   std::size_t vertex() const noexcept { return vertex_; }
+  /// What is wrong, without the location (for messages that name a file instead).
   const std::string& reason() const noexcept { return reason_; }
 
  private:

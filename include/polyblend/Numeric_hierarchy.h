@@ -1,8 +1,9 @@
-// polyblend: a compatible hierarchy in doubles, laid out for the blend.
-//
-// The numeric world starts here: the topology of a compatible hierarchy, a
-// double copy of every shape's points, and the per-triangle, per-shape data
-// the blend reads (doc/blending.md). No CGAL.
+/// \file
+/// A compatible hierarchy in doubles, laid out for the blend.
+///
+/// The numeric world starts here: the topology of a compatible hierarchy, a
+/// double copy of every shape's points, and the per-triangle, per-shape data
+/// the blend reads (doc/blending.md). No CGAL.
 #ifndef POLYBLEND_NUMERIC_HIERARCHY_H
 #define POLYBLEND_NUMERIC_HIERARCHY_H
 

@@ -1,11 +1,12 @@
-// polyblend: the turning-function distance of Arkin et al. between polygons.
-//
-// E. M. Arkin, L. P. Chew, D. P. Huttenlocher, K. Kedem, J. S. B. Mitchell,
-// "An efficiently computable metric for comparing polygonal shapes",
-// IEEE Trans. PAMI 13(3), 1991. The distance is invariant under translation,
-// rotation, uniform scaling and the choice of the starting vertex, and it is
-// a metric on shapes. No CGAL here: it works on doubles. doc/turning_function.md
-// gives the definitions, the algorithm and the limits.
+/// \file
+/// The turning-function distance of Arkin et al. between polygons.
+///
+/// E. M. Arkin, L. P. Chew, D. P. Huttenlocher, K. Kedem, J. S. B. Mitchell,
+/// "An efficiently computable metric for comparing polygonal shapes",
+/// IEEE Trans. PAMI 13(3), 1991. The distance is invariant under translation,
+/// rotation, uniform scaling and the choice of the starting vertex, and it is
+/// a metric on shapes. No CGAL here: it works on doubles. doc/turning_function.md
+/// gives the definitions, the algorithm and the limits.
 #ifndef POLYBLEND_TURNING_FUNCTION_2_H
 #define POLYBLEND_TURNING_FUNCTION_2_H
 

@@ -1,11 +1,12 @@
-// polyblend: weights that vary across the shape and over time (paper 6.1, 7).
-//
-// The user splits the input vertices into groups, each with one weight per
-// shape and a scaling flag. A Weight_field spreads the groups over the
-// triangles of a hierarchy once (link graph, breadth-first depths, information
-// weights exp(-d^2 / sigma)); a frame then only re-mixes the groups' weights
-// into per-triangle weights for the Blender. Weight_track gives a group
-// weights that change over time (keyframes). doc/weights.md has the rules.
+/// \file
+/// Weights that vary across the shape and over time (paper 6.1, 7).
+///
+/// The user splits the input vertices into groups, each with one weight per
+/// shape and a scaling flag. A Weight_field spreads the groups over the
+/// triangles of a hierarchy once (link graph, breadth-first depths, information
+/// weights exp(-d^2 / sigma)); a frame then only re-mixes the groups' weights
+/// into per-triangle weights for the Blender. Weight_track gives a group
+/// weights that change over time (keyframes). doc/weights.md has the rules.
 #ifndef POLYBLEND_WEIGHT_FIELD_H
 #define POLYBLEND_WEIGHT_FIELD_H
 
@@ -76,7 +77,7 @@ class Weight_track {
   /// How the track moves between its keys.
   Interpolation interpolation() const noexcept { return interpolation_; }
 
-  /// The weights at `time` (not normalised) into `out[0 .. shape_count())`:
+  /// The weights at `time` (not normalised), written to the `shape_count()` values at `out`:
   /// exactly a key's weights at its time, and with `smooth` within the range
   /// of the two keys around `time`. O(log keys + shapes), no allocation.
   /// Throws Invalid_input for a time that is not finite.
@@ -130,7 +131,7 @@ class Group_weights {
 
 /// One piece of information a triangle holds: a group that reached it.
 struct Group_information {
-  std::size_t group = 0;
+  std::size_t group = 0;  ///< the group's index in the spec
   double weight = 0.0;  ///< e_g = exp(-d_g^2 / sigma); 1 for a nearest group taken by an unreached triangle
   double share = 0.0;   ///< e_g divided by the sum of the triangle's e_g
 };

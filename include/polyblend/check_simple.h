@@ -1,4 +1,5 @@
-// polyblend: an exact simplicity check of double polygons, for users.
+/// \file
+/// An exact simplicity check of double polygons, for users.
 #ifndef POLYBLEND_CHECK_SIMPLE_H
 #define POLYBLEND_CHECK_SIMPLE_H
 
@@ -12,11 +13,13 @@ namespace polyblend {
 /// Whether a polygon is simple and, if not, the first two edges that meet.
 /// Edge i runs from vertex i to vertex i + 1 (mod N).
 struct Simplicity_report {
+  /// The edge index when no edges meet.
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-  bool simple = true;
+  bool simple = true;              ///< no two edges meet, apart from neighbours at their shared vertex
   std::size_t first_edge = npos;   ///< the smaller index of the first meeting pair
   std::size_t second_edge = npos;  ///< the larger one
   std::string reason;              ///< empty when simple
+  /// `simple`, so that `if (check_simple(p))` reads as it means.
   explicit operator bool() const { return simple; }
 };
 

@@ -1,5 +1,6 @@
-// polyblend: blending many polygonal shapes through compatible hierarchies
-// of triangles. The umbrella header: every public package.
+/// \file
+/// Blending many polygonal shapes through compatible hierarchies
+/// of triangles. The umbrella header: every public package.
 #ifndef POLYBLEND_POLYBLEND_H
 #define POLYBLEND_POLYBLEND_H
 
@@ -23,5 +24,10 @@
 #include <polyblend/io/wkt.h>
 #include <polyblend/resample.h>
 #include <polyblend/verify_hierarchy.h>
+
+/// Everything of polyblend: the exact construction (kernel points, CGAL
+/// predicates), the numeric blend (Point_2d, no CGAL), and file input and
+/// output. Names in `polyblend::internal` are not part of the interface.
+namespace polyblend {}
 
 #endif

@@ -1,5 +1,6 @@
-// polyblend: arc-length resampling of outlines, and corresponding outlines
-// for blending (numeric, no CGAL in this header).
+/// \file
+/// Arc-length resampling of outlines, and corresponding outlines
+/// for blending (numeric, no CGAL in this header).
 #ifndef POLYBLEND_RESAMPLE_H
 #define POLYBLEND_RESAMPLE_H
 

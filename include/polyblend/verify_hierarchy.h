@@ -1,4 +1,5 @@
-// polyblend: an exact, independent check of a compatible hierarchy.
+/// \file
+/// An exact, independent check of a compatible hierarchy.
 #ifndef POLYBLEND_VERIFY_HIERARCHY_H
 #define POLYBLEND_VERIFY_HIERARCHY_H
 
@@ -22,16 +23,18 @@ struct Verification_options {
 
 /// The verdict: valid, or the first violation with where it happened.
 struct Verification_result {
+  /// The location of a violation that concerns no single shape, event, vertex or triangle.
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-  bool valid = true;
+  bool valid = true;           ///< every check passed
   std::string reason;          ///< what is wrong (empty when valid)
   std::size_t shape = npos;    ///< the shape concerned, if one
   std::size_t event = npos;    ///< the event concerned, if one
   std::size_t vertex = npos;   ///< the vertex concerned, if one
   std::size_t triangle = npos; ///< the triangle concerned, if one
-  int level_count = 0;
+  int level_count = 0;         ///< the levels of the verified hierarchy
   int levels_checked_independently = 0;  ///< levels the second opinion saw
 
+  /// `valid`, so that `if (verify_hierarchy(h))` reads as it means.
   explicit operator bool() const { return valid; }
   /// A one-line description ("valid", or where and why not).
   std::string message() const;
@@ -54,12 +57,15 @@ Verification_result verify_hierarchy(const Compatible_hierarchy_2<Traits>& hiera
   return verify_hierarchy<Traits>(hierarchy.topology(), hierarchy.all_points(), options, hierarchy.traits());
 }
 
+/// \cond
+// Compiled once in the library for the default traits.
 extern template Verification_result verify_hierarchy<Epick_hierarchy_traits>(
     const Hierarchy_topology&, const std::vector<std::vector<Epick_hierarchy_traits::Point_2>>&,
     const Verification_options&, const Epick_hierarchy_traits&);
 extern template Verification_result verify_hierarchy<Epeck_hierarchy_traits>(
     const Hierarchy_topology&, const std::vector<std::vector<Epeck_hierarchy_traits::Point_2>>&,
     const Verification_options&, const Epeck_hierarchy_traits&);
+/// \endcond
 
 }  // namespace polyblend
 

@@ -1,5 +1,6 @@
-// polyblend: blend and morph specs, JSON files that say which shapes to blend
-// with which weights per group of vertices and over time (doc/weights.md).
+/// \file
+/// Blend and morph specs, JSON files that say which shapes to blend
+/// with which weights per group of vertices and over time (doc/weights.md).
 #ifndef POLYBLEND_IO_BLEND_SPEC_H
 #define POLYBLEND_IO_BLEND_SPEC_H
 

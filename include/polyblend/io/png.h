@@ -1,4 +1,5 @@
-// polyblend: PNG pictures through Cairo.
+/// \file
+/// PNG pictures through Cairo.
 #ifndef POLYBLEND_IO_PNG_H
 #define POLYBLEND_IO_PNG_H
 

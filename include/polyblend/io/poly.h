@@ -1,4 +1,5 @@
-// polyblend: the .poly file format (N, then N lines "x y"; no closing duplicate).
+/// \file
+/// The .poly file format (N, then N lines "x y"; no closing duplicate).
 #ifndef POLYBLEND_IO_POLY_H
 #define POLYBLEND_IO_POLY_H
 

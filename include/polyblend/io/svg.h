@@ -1,4 +1,5 @@
-// polyblend: SVG pictures (kernel-free).
+/// \file
+/// SVG pictures (kernel-free).
 #ifndef POLYBLEND_IO_SVG_H
 #define POLYBLEND_IO_SVG_H
 
@@ -14,10 +15,13 @@ namespace polyblend {
 /// Maps world coordinates (y up) into a square panel of a picture (y down),
 /// fitting given contents with a margin, centred, aspect kept.
 struct Panel_transform {
-  double x0 = 0, y0 = 0, scale = 1;
+  double x0 = 0;     ///< the picture x of world x = 0
+  double y0 = 0;     ///< the picture y of world y = 0
+  double scale = 1;  ///< picture units per world unit, the same along both axes
   /// The transform that fits `contents` into the square of side `size` at (left, top).
   static Panel_transform fit(const std::vector<Polygon_2d>& contents, double left, double top, double size,
                              double margin);
+  /// The picture point of world point `p` (y flipped).
   Point_2d operator()(const Point_2d& p) const { return {x0 + p.x * scale, y0 - p.y * scale}; }
 };
 
@@ -27,6 +31,7 @@ std::string svg_path_data(const Polygon_2d& polygon, const Panel_transform& tran
 /// A grid of square panels, each showing shapes fitted into it (y up).
 class Svg_canvas {
  public:
+  /// An empty picture of `columns` x `rows` panels, each `panel_size` units square.
   Svg_canvas(int columns, int rows, double panel_size = 220.0);
 
   /// Sets the world box that panel (column, row) shows; call before drawing in it.

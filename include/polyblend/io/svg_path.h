@@ -1,4 +1,5 @@
-// polyblend: SVG path data as polygon input (kernel-free).
+/// \file
+/// SVG path data as polygon input (kernel-free).
 #ifndef POLYBLEND_IO_SVG_PATH_H
 #define POLYBLEND_IO_SVG_PATH_H
 

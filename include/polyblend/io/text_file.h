@@ -1,4 +1,5 @@
-// polyblend: writing whole text files with errors that name them.
+/// \file
+/// Writing whole text files with errors that name them.
 #ifndef POLYBLEND_IO_TEXT_FILE_H
 #define POLYBLEND_IO_TEXT_FILE_H
 

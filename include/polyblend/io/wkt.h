@@ -1,4 +1,5 @@
-// polyblend: WKT output and input of polygons.
+/// \file
+/// WKT output and input of polygons.
 #ifndef POLYBLEND_IO_WKT_H
 #define POLYBLEND_IO_WKT_H
 
