@@ -60,6 +60,8 @@ target_compile_options(polyblend PRIVATE -Wall -Wextra)
 add_executable(polyblend_cli
   src/cli/main.cpp
   src/cli/commands.cpp
+  src/cli/resample.cpp
+  src/cli/shape_files.cpp
 )
 set_target_properties(polyblend_cli PROPERTIES OUTPUT_NAME polyblend)
 target_link_libraries(polyblend_cli PRIVATE polyblend CLI11::CLI11)

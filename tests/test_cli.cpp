@@ -1,4 +1,5 @@
 // The command-line tool: exit codes 0 / 1 / 2 and messages that name the file.
+#include <polyblend/check_simple.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 
@@ -288,4 +289,82 @@ TEST_F(Cli, ShapesAreReadByExtension) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(contains(bad.output, "bad.wkt:1:")) << bad.output;
   EXPECT_EQ(run("check " + write("shape.txt", "4\n")).code, 2);
+}
+
+TEST_F(Cli, ResampleWritesCorrespondingSimpleOutlinesOfNVertices) {
+  const std::string wkt = write("box.wkt", "POLYGON ((0 0, 40 0, 40 10, 25 10, 20 30, 15 10, 0 10, 0 0))");
+  const std::string svg = write("blob.svg", "<svg><path d=\"M0 0 C 10 -5 20 5 30 0 L 30 30 Q 15 40 0 30 Z\"/></svg>");
+  const Outcome r = run("resample " + bird + " " + wkt + " " + svg + " -n 64 -o " + path("out"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* stem : {"mdi-bird", "box", "blob"}) {
+    const polyblend::Polygon_2d shape = polyblend::read_poly(path("out/" + std::string(stem) + ".poly"));
+    EXPECT_EQ(shape.size(), 64u) << stem;
+    EXPECT_TRUE(polyblend::check_simple(shape)) << stem << ": " << polyblend::check_simple(shape).reason;
+  }
+  // The first outline is the reference: it starts at its own vertex 0.
+  EXPECT_EQ(polyblend::read_poly(path("out/mdi-bird.poly")).front(), polyblend::read_poly(bird).front());
+}
+
+TEST_F(Cli, ResampleAnchorsOfEveryShapeLandOnOneIndex) {
+  const std::vector<std::vector<std::size_t>> anchors{{0, 50, 100, 170}, {3, 60, 150, 190}};
+  std::string keep;
+  for (std::size_t s = 0; s < anchors.size(); ++s) {
+    keep += " --keep " + std::to_string(s) + ":";
+    for (std::size_t v : anchors[s]) keep += std::to_string(v) + (v == anchors[s].back() ? "" : ",");
+  }
+  const Outcome r = run("resample " + bird + " " + donkey + " -n 120 -o " + path("out") + keep);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const polyblend::Polygon_2d inputs[] = {polyblend::read_poly(bird), polyblend::read_poly(donkey)};
+  const polyblend::Polygon_2d outputs[] = {polyblend::read_poly(path("out/mdi-bird.poly")),
+                                          polyblend::read_poly(path("out/mdi-donkey.poly"))};
+  for (std::size_t k = 0; k < anchors[0].size(); ++k) {
+    std::vector<std::ptrdiff_t> at;
+    for (std::size_t s = 0; s < 2; ++s) {
+      const auto found = std::find(outputs[s].begin(), outputs[s].end(), inputs[s][anchors[s][k]]);
+      ASSERT_NE(found, outputs[s].end()) << "anchor " << k << " of shape " << s << " is not an output vertex";
+      at.push_back(found - outputs[s].begin());
+    }
+    EXPECT_EQ(at[0], at[1]) << "anchor " << k;
+    if (k == 0) EXPECT_EQ(at[0], 0);
+  }
+}
+
+TEST_F(Cli, ResampleRefusesBadInputWithExitTwoNamingIt) {
+  Outcome r = run("resample " + bird + " -n 2 -o " + path("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "-n: a polygon needs at least 3 vertices, not 2")) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(path("out")));
+  const std::string junk = write("junk.poly", "3\n0 0\n1 oops\n0 1\n");
+  r = run("resample " + bird + " " + junk + " -n 50 -o " + path("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, junk + ":3:")) << r.output;
+  r = run("resample " + bird + " " + write("shape.txt", "3\n") + " -n 50 -o " + path("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "unknown shape format '.txt'")) << r.output;
+  const std::string bowtie = write("bowtie.poly", "4\n0 0\n1 1\n1 0\n0 1\n");
+  r = run("resample " + bird + " " + bowtie + " -n 50 -o " + path("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, bowtie + ": the outline is not a simple polygon")) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(path("out")));
+}
+
+TEST_F(Cli, ResampleRefusesBadAnchorsWithExitTwo) {
+  const std::string both = "resample " + bird + " " + donkey + " -n 120 -o " + path("out");
+  const struct {
+    std::string keep;
+    std::string expected;
+  } cases[] = {
+      {"--keep 0:0,50,x --keep 1:1,2,3", "--keep: '0:0,50,x': expected SHAPE:I,J,... of indices counted from 0, found 'x'"},
+      {"--keep 0,50 --keep 1:1,2", "--keep: '0,50': expected SHAPE:I,J,... (no ':')"},
+      {"--keep 0:0,50 --keep 0:1,2", "--keep: '0:1,2': shape 0 has anchors already"},
+      {"--keep 0:0,50 --keep 2:1,2", "there is no shape 2 among the 2 inputs"},
+      {"--keep 0:0,50,100", "shape 1 (" + donkey + ") has no anchors"},
+      {"--keep 0:0,50,100 --keep 1:3,60,250", donkey + ": vertex 250: anchor 2 is not a vertex of the outline"},
+      {"--keep 0:0,50,100 --keep 1:3,150,60", donkey + ": the anchors go round the outline the other way"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = run(both + " " + c.keep);
+    EXPECT_EQ(r.code, 2) << c.keep << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, c.expected)) << c.keep << ": " << r.output;
+  }
 }

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "shape_files.h"
 
 #include <polyblend/Blender.h>
 #include <polyblend/Weight_field.h>
@@ -10,7 +11,6 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
-#include <polyblend/io/svg_path.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/verify_hierarchy.h>
@@ -28,35 +28,6 @@ namespace polyblend::cli {
 namespace {
 
 // ----- shared helpers --------------------------------------------------------
-
-std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
-  std::vector<Polygon_2d> shapes;
-  for (const std::string& path : paths) {
-    const std::size_t dot = path.rfind('.');
-    const std::string extension = dot == std::string::npos ? "" : path.substr(dot);
-    if (extension == ".poly")
-      shapes.push_back(read_poly(path));
-    else if (extension == ".wkt")
-      shapes.push_back(read_wkt_polygon(path));
-    else if (extension == ".svg")
-      shapes.push_back(read_svg_file(path));
-    else
-      throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
-  }
-  return shapes;
-}
-
-// Runs f, turning an Invalid_input about shape s into a File_error naming file s.
-template <class F>
-auto naming_files(const std::vector<std::string>& paths, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const Invalid_input& e) {
-    if (e.shape() >= paths.size()) throw;
-    const std::string vertex = e.vertex() == Invalid_input::npos ? "" : "vertex " + std::to_string(e.vertex()) + ": ";
-    throw File_error(paths[e.shape()] + ": " + vertex + e.reason());
-  }
-}
 
 template <class Traits>
 std::vector<std::vector<typename Traits::Point_2>> kernel_points(const std::vector<Polygon_2d>& shapes) {
@@ -219,17 +190,6 @@ void add_verify(CLI::App& app, int& exit_code) {
 }
 
 // ----- polyblend blend -------------------------------------------------------------
-
-std::string stem_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return name.substr(0, name.rfind('.'));
-}
-
-std::string extension_of(const std::string& path) {
-  const std::size_t dot = path.rfind('.');
-  return dot == std::string::npos ? "" : path.substr(dot);
-}
 
 // The inputs faintly, the blend boldly.
 void write_blend_svg(const std::string& path, const std::vector<Polygon_2d>& inputs, const Polygon_2d& blended) {
@@ -632,6 +592,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_check(app, exit_code);
   add_distance(app, exit_code);
   add_stats(app, exit_code);
+  add_resample(app, exit_code);
 }
 
 }  // namespace polyblend::cli

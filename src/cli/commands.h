@@ -21,6 +21,9 @@ class Processing_failure : public std::runtime_error {
 /// Adds every subcommand to `app`; each stores its exit code in `exit_code`.
 void add_commands(CLI::App& app, int& exit_code);
 
+/// `polyblend resample`: corresponding outlines by arc length (resample.cpp).
+void add_resample(CLI::App& app, int& exit_code);
+
 }  // namespace polyblend::cli
 
 #endif
