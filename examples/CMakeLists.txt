@@ -17,3 +17,7 @@ polyblend_example(blend_three_shapes "${PICTURES}/dog-duck-turkey-strip.svg"
 set(SPECS "${CMAKE_CURRENT_SOURCE_DIR}/specs")
 polyblend_example(part_swap "${SPECS}/turkey-with-duck-head.json" "${PICTURES}/part-swap-sigma.svg")
 polyblend_example(morph_with_influence "${SPECS}/dog-to-duck-via-turkey.json" "${PICTURES}/morph-influence.svg")
+polyblend_example(turning_distance "${PICTURES}/turning-distance.svg"
+  "${SETS}/animals-fa-fish-dove-crow-n200/fa-dove.poly" "${SETS}/animals-fa-fish-dove-crow-n200/fa-crow.poly")
+set(SHAPES "${CMAKE_CURRENT_SOURCE_DIR}/shapes")
+polyblend_example(read_wkt_and_svg "${PICTURES}/star-heart-blend.svg" "${SHAPES}/star.wkt" "${SHAPES}/heart.svg")
