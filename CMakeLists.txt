@@ -64,6 +64,7 @@ add_executable(polyblend_cli
   src/cli/main.cpp
   src/cli/commands.cpp
   src/cli/resample.cpp
+  src/cli/eval.cpp
   src/cli/shape_files.cpp
 )
 set_target_properties(polyblend_cli PROPERTIES OUTPUT_NAME polyblend)

@@ -383,3 +383,14 @@ TEST_F(Cli, ResampleRefusesBadAnchorsWithExitTwo) {
     EXPECT_TRUE(contains(r.output, c.expected)) << c.keep << ": " << r.output;
   }
 }
+
+TEST_F(Cli, EvalTabulatesSimpleFramesAndAreaDrift) {
+  const std::string set = data + "/sets/jet-spider-n300/";
+  const Outcome r = run("eval " + set + "fa-jet-fighter-up.poly " + set + "fa-spider.poly --frames 11");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "| hierarchical + repair | 11 / 11 |")) << r.output;
+  EXPECT_TRUE(contains(r.output, "| linear | ")) << r.output;
+  // The unrepaired halfway frame of this pair self-intersects (see the repair tests).
+  EXPECT_FALSE(contains(r.output, "| hierarchical | 11 / 11 |")) << r.output;
+  EXPECT_EQ(run("eval " + bird).code, 2);
+}

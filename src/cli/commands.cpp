@@ -613,6 +613,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_distance(app, exit_code);
   add_stats(app, exit_code);
   add_resample(app, exit_code);
+  add_eval(app, exit_code);
 }
 
 }  // namespace polyblend::cli

@@ -24,6 +24,9 @@ void add_commands(CLI::App& app, int& exit_code);
 /// `polyblend resample`: corresponding outlines by arc length (resample.cpp).
 void add_resample(CLI::App& app, int& exit_code);
 
+/// polyblend eval: the quality table of a morph (src/cli/eval.cpp).
+void add_eval(CLI::App& app, int& exit_code);
+
 }  // namespace polyblend::cli
 
 #endif
