@@ -22,6 +22,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # The library: the exact construction world (CGAL) and the numeric blend
 # world share one target; the default kernels are instantiated once here.
@@ -57,12 +58,36 @@ target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE $<BUILD_INTERFACE:nloh
 target_link_libraries(polyblend INTERFACE $<INSTALL_INTERFACE:cairo>)
 target_compile_options(polyblend PRIVATE -Wall -Wextra)
 
+# The page of `polyblend view` is compiled into the binary (no files to find
+# at run time, and nothing but these can be served).
+set(POLYBLEND_WEB_FILES index.html view.css view.js)
+list(TRANSFORM POLYBLEND_WEB_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/web/ OUTPUT_VARIABLE POLYBLEND_WEB_PATHS)
+string(REPLACE ";" "," POLYBLEND_WEB_FILE_LIST "${POLYBLEND_WEB_FILES}")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+          -DBASE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/web -DFILES=${POLYBLEND_WEB_FILE_LIST}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${POLYBLEND_WEB_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the page of polyblend view" VERBATIM)
+
+# What the subcommands share, and the view server, as a library the tests link.
+add_library(polyblend_cli_support STATIC
+  src/cli/session.cpp
+  src/cli/view_server.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+)
+target_include_directories(polyblend_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+target_link_libraries(polyblend_cli_support PUBLIC polyblend CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+target_compile_options(polyblend_cli_support PRIVATE -Wall -Wextra)
+
 add_executable(polyblend_cli
   src/cli/main.cpp
   src/cli/commands.cpp
+  src/cli/view.cpp
 )
 set_target_properties(polyblend_cli PROPERTIES OUTPUT_NAME polyblend)
-target_link_libraries(polyblend_cli PRIVATE polyblend CLI11::CLI11)
+target_link_libraries(polyblend_cli PRIVATE polyblend_cli_support)
 target_compile_options(polyblend_cli PRIVATE -Wall -Wextra)
 
 # Installation: headers, library, CLI and the CMake package

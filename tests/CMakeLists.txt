@@ -32,3 +32,8 @@ add_test(NAME installed_package_consumer
 polyblend_test(test_check_simple test_check_simple.cpp)
 polyblend_test(test_wkt_svg test_wkt_svg.cpp)
 polyblend_test(test_correspondence test_correspondence.cpp)
+
+# polyblend view: the server's API, in-process.
+polyblend_test(test_view_server test_view_server.cpp)
+target_link_libraries(test_view_server PRIVATE polyblend_cli_support PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "session.h"
 
 #include <polyblend/Blender.h>
 #include <polyblend/Weight_field.h>
@@ -10,7 +11,6 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
-#include <polyblend/io/svg_path.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/verify_hierarchy.h>
@@ -29,54 +29,6 @@ namespace {
 
 // ----- shared helpers --------------------------------------------------------
 
-std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
-  std::vector<Polygon_2d> shapes;
-  for (const std::string& path : paths) {
-    const std::size_t dot = path.rfind('.');
-    const std::string extension = dot == std::string::npos ? "" : path.substr(dot);
-    if (extension == ".poly")
-      shapes.push_back(read_poly(path));
-    else if (extension == ".wkt")
-      shapes.push_back(read_wkt_polygon(path));
-    else if (extension == ".svg")
-      shapes.push_back(read_svg_file(path));
-    else
-      throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
-  }
-  return shapes;
-}
-
-// Runs f, turning an Invalid_input about shape s into a File_error naming file s.
-template <class F>
-auto naming_files(const std::vector<std::string>& paths, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const Invalid_input& e) {
-    if (e.shape() >= paths.size()) throw;
-    const std::string vertex = e.vertex() == Invalid_input::npos ? "" : "vertex " + std::to_string(e.vertex()) + ": ";
-    throw File_error(paths[e.shape()] + ": " + vertex + e.reason());
-  }
-}
-
-template <class Traits>
-std::vector<std::vector<typename Traits::Point_2>> kernel_points(const std::vector<Polygon_2d>& shapes) {
-  std::vector<std::vector<typename Traits::Point_2>> out;
-  for (const Polygon_2d& shape : shapes) {
-    out.emplace_back();
-    for (const Point_2d& p : shape) out.back().emplace_back(p.x, p.y);
-  }
-  return out;
-}
-
-// A one-line progress display on a terminal; silent otherwise.
-std::function<void(std::size_t, std::size_t)> progress_display(const char* what) {
-  if (!isatty(STDERR_FILENO)) return {};
-  return [what](std::size_t alive, std::size_t input) {
-    std::fprintf(stderr, "\r%s: %zu of %zu vertices left   ", what, alive, input);
-    if (alive <= 3) std::fputc('\n', stderr);
-  };
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -84,34 +36,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 void require_kernel(const std::string& kernel) {
   if (kernel != "epick" && kernel != "epeck")
     throw CLI::ValidationError("--kernel", "expected epick or epeck, found '" + kernel + "'");
-}
-
-// The construction settings shared by every command that builds hierarchies.
-struct Construction_flags {
-  bool no_size_restriction = false;
-  double d_max = -1;
-  std::size_t max_created = 0;
-
-  void add_to(CLI::App* sub) {
-    sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
-    sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)");
-  }
-  Compatible_hierarchy_options options() const {
-    Compatible_hierarchy_options o;
-    o.size_restriction = !no_size_restriction;
-    if (d_max >= 0) o.d_max = d_max;
-    o.max_created_vertices = max_created;
-    o.progress = progress_display("building");
-    return o;
-  }
-};
-
-template <class Traits>
-Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, const std::vector<Polygon_2d>& shapes,
-                                     const Construction_flags& flags) {
-  return naming_files(paths, [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
 }
 
 // ----- polyblend hierarchy ------------------------------------------------------
@@ -256,49 +180,6 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
 }
 
 // ----- specs: groups, weights over time ---------------------------------------------
-
-// Everything a spec's frames need, set up once: the hierarchy of its shapes,
-// the propagated group information, and the buffers of one frame.
-class Spec_session {
- public:
-  Spec_session(const std::string& path, const Construction_flags& construction)
-      : spec_(read_blend_spec(path)),
-        inputs_(read_shapes(spec_.shapes)),
-        hierarchy_(make_numeric_hierarchy(build<Epick_hierarchy_traits>(spec_.shapes, inputs_, construction))),
-        field_(hierarchy_.topology(), vertex_groups(spec_), spec_.sigma, spec_.epsilon),
-        tracks_(weight_tracks(spec_)),
-        group_weights_(spec_.groups.size(), inputs_.size()),
-        blender_(hierarchy_) {}
-
-  const Blend_spec& spec() const { return spec_; }
-  const std::vector<Polygon_2d>& inputs() const { return inputs_; }
-  const Numeric_hierarchy& hierarchy() const { return hierarchy_; }
-  const Weight_field& field() const { return field_; }
-
-  /// The blended polygon at time t (a buffer the next frame overwrites).
-  const Polygon_2d& frame(double t) {
-    group_weights_.assign(tracks_, t);
-    field_.mix(group_weights_, triangle_weights_);
-    return blender_.blend(triangle_weights_);
-  }
-  const Triangle_weights& triangle_weights() const { return triangle_weights_; }
-
- private:
-  Blend_spec spec_;
-  std::vector<Polygon_2d> inputs_;
-  Numeric_hierarchy hierarchy_;
-  Weight_field field_;
-  std::vector<Weight_track> tracks_;
-  Group_weights group_weights_;
-  Triangle_weights triangle_weights_;
-  Blender blender_;
-};
-
-// "#rrggbb" of group g (its own colour, or one of a fixed palette).
-std::string group_colour(const Blend_spec& spec, std::size_t g) {
-  static const char* palette[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324"};
-  return spec.groups[g].colour.empty() ? palette[g % 8] : spec.groups[g].colour;
-}
 
 // Like the paper's Fig. 2: each input shape with its vertices coloured by group.
 void write_groups_svg(const std::string& path, const Spec_session& session) {
@@ -632,6 +513,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_check(app, exit_code);
   add_distance(app, exit_code);
   add_stats(app, exit_code);
+  add_view(app, exit_code);
 }
 
 }  // namespace polyblend::cli

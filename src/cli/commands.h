@@ -21,6 +21,9 @@ class Processing_failure : public std::runtime_error {
 /// Adds every subcommand to `app`; each stores its exit code in `exit_code`.
 void add_commands(CLI::App& app, int& exit_code);
 
+/// Adds `polyblend view`, the interactive blend in the browser (src/cli/view.cpp).
+void add_view(CLI::App& app, int& exit_code);
+
 }  // namespace polyblend::cli
 
 #endif

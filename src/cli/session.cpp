@@ -1,0 +1,155 @@
+#include "session.h"
+
+#include <polyblend/io/poly.h>
+#include <polyblend/io/svg_path.h>
+#include <polyblend/io/wkt.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace polyblend::cli {
+
+std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
+  std::vector<Polygon_2d> shapes;
+  for (const std::string& path : paths) {
+    const std::size_t dot = path.rfind('.');
+    const std::string extension = dot == std::string::npos ? "" : path.substr(dot);
+    if (extension == ".poly")
+      shapes.push_back(read_poly(path));
+    else if (extension == ".wkt")
+      shapes.push_back(read_wkt_polygon(path));
+    else if (extension == ".svg")
+      shapes.push_back(read_svg_file(path));
+    else
+      throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
+  }
+  return shapes;
+}
+
+std::function<void(std::size_t, std::size_t)> progress_display(const char* what) {
+  if (!isatty(STDERR_FILENO)) return {};
+  return [what](std::size_t alive, std::size_t input) {
+    std::fprintf(stderr, "\r%s: %zu of %zu vertices left   ", what, alive, input);
+    if (alive <= 3) std::fputc('\n', stderr);
+  };
+}
+
+void Construction_flags::add_to(CLI::App* sub) {
+  sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
+  sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)");
+}
+
+Compatible_hierarchy_options Construction_flags::options() const {
+  Compatible_hierarchy_options o;
+  o.size_restriction = !no_size_restriction;
+  if (d_max >= 0) o.d_max = d_max;
+  o.max_created_vertices = max_created;
+  o.progress = progress_display("building");
+  return o;
+}
+
+Blend_spec uniform_spec(const std::vector<std::string>& paths, std::size_t vertex_count) {
+  Blend_spec spec;
+  for (const std::string& path : paths) spec.shapes.push_back(std::filesystem::absolute(path).lexically_normal());
+  Blend_spec_group all;
+  all.name = "all";
+  all.ranges = {{0, static_cast<Vertex_id>(vertex_count - 1)}};
+  all.weights.assign(paths.size(), 1.0);
+  spec.groups.push_back(all);
+  return spec;
+}
+
+std::string group_colour(const Blend_spec& spec, std::size_t g) {
+  static const char* palette[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324"};
+  return spec.groups[g].colour.empty() ? palette[g % 8] : spec.groups[g].colour;
+}
+
+Spec_session::Spec_session(const std::string& spec_path, const Construction_flags& construction)
+    : Spec_session(read_blend_spec(spec_path), {}, construction) {}
+
+Spec_session::Spec_session(Blend_spec spec, std::vector<Polygon_2d> inputs, const Construction_flags& construction)
+    : spec_(std::move(spec)),
+      inputs_(inputs.empty() ? read_shapes(spec_.shapes) : std::move(inputs)),
+      hierarchy_(make_numeric_hierarchy(build<Epick_hierarchy_traits>(spec_.shapes, inputs_, construction))),
+      field_(hierarchy_.topology(), vertex_groups(spec_), spec_.sigma, spec_.epsilon),
+      tracks_(weight_tracks(spec_)),
+      group_rows_(spec_.groups.size(), std::vector<double>(inputs_.size())),
+      group_weights_(spec_.groups.size(), inputs_.size()),
+      blender_(hierarchy_) {
+  for (const Blend_spec_group& g : spec_.groups) field_scaling_.push_back(g.scaling);
+}
+
+const Polygon_2d& Spec_session::frame(double t) {
+  use_field_of(spec_);
+  for (std::size_t g = 0; g < tracks_.size(); ++g) tracks_[g].evaluate(t, group_rows_[g].data());
+  mix_weights();
+  return blend_loaded();
+}
+
+const Polygon_2d& Spec_session::frame(const Blend_spec& frame) {
+  load_weights(frame);
+  return blend_loaded();
+}
+
+Polygon_2d Spec_session::linear_frame(const Blend_spec& frame) {
+  load_weights(frame);
+  // The operations of `linear_blend` in its order, per vertex with its group's
+  // row: a single group gives exactly its result.
+  const std::size_t n = hierarchy_.shape_count();
+  Polygon_2d out(hierarchy_.input_vertex_count());
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const double* w = group_weights_.row(field_.group_of(static_cast<Vertex_id>(v)));
+    const Point_2d& first = hierarchy_.points(0)[v];
+    out[v] = {w[0] * first.x, w[0] * first.y};
+    for (std::size_t s = 1; s < n; ++s) {
+      out[v].x += w[s] * hierarchy_.points(s)[v].x;
+      out[v].y += w[s] * hierarchy_.points(s)[v].y;
+    }
+  }
+  return out;
+}
+
+Level_polygon Spec_session::level_frame(const Blend_spec& frame, int level) {
+  load_weights(frame);
+  return blender_.blend_level(triangle_weights_, level);
+}
+
+// Rebuilds the weight field when the frame's sigma, epsilon or scaling flags
+// are not those it was built with; the groups' vertices are the spec's.
+void Spec_session::use_field_of(const Blend_spec& frame) {
+  if (frame.groups.size() != spec_.groups.size())
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "expected " + std::to_string(spec_.groups.size()) + " groups, got " +
+                            std::to_string(frame.groups.size()));
+  std::vector<bool> scaling;
+  for (const Blend_spec_group& g : frame.groups) scaling.push_back(g.scaling);
+  if (frame.sigma == field_.sigma() && frame.epsilon == field_.epsilon() && scaling == field_scaling_) return;
+  field_ = Weight_field(hierarchy_.topology(), vertex_groups(frame), frame.sigma, frame.epsilon);
+  field_scaling_ = scaling;
+}
+
+void Spec_session::load_weights(const Blend_spec& frame) {
+  use_field_of(frame);
+  for (std::size_t g = 0; g < frame.groups.size(); ++g) {
+    if (frame.groups[g].weights.size() != inputs_.size())
+      throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                          "group " + std::to_string(g) + ": expected constant weights, one per shape");
+    group_rows_[g] = frame.groups[g].weights;
+  }
+  mix_weights();
+}
+
+void Spec_session::mix_weights() {
+  for (std::size_t g = 0; g < group_rows_.size(); ++g) group_weights_.assign(g, group_rows_[g]);
+  field_.mix(group_weights_, triangle_weights_);
+}
+
+const Polygon_2d& Spec_session::blend_loaded() {
+  if (group_rows_.size() == 1) return blender_.blend(group_rows_[0], field_scaling_[0]);
+  return blender_.blend(triangle_weights_);
+}
+
+}  // namespace polyblend::cli

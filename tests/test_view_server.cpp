@@ -1,0 +1,220 @@
+// The server of `polyblend view`, started in-process on a free loopback port:
+// its blends are the library's, bit for bit; bad requests are refused.
+#include "test_support.h"
+#include "view_server.h"
+
+#include <polyblend/Blender.h>
+#include <polyblend/Weight_field.h>
+#include <polyblend/io/blend_spec.h>
+#include <polyblend/io/poly.h>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <thread>
+
+namespace {
+
+using nlohmann::json;
+using polyblend::Polygon_2d;
+using polyblend::cli::Spec_session;
+using polyblend::cli::View_server;
+
+const std::string specs = std::string(POLYBLEND_TEST_DATA_DIR) + "/../../examples/specs/";
+
+// A server on a free port, serving from a thread until the end of the test.
+class Running_server {
+ public:
+  explicit Running_server(Spec_session& session) : server_(session), thread_([this] { server_.run(); }) {}
+  ~Running_server() {
+    server_.stop();
+    thread_.join();
+  }
+  httplib::Client client() const { return httplib::Client("127.0.0.1", server_.port()); }
+
+ private:
+  View_server server_;
+  std::thread thread_;
+};
+
+Polygon_2d points_of(const json& points) {
+  Polygon_2d out;
+  for (const json& p : points) out.push_back({p[0].get<double>(), p[1].get<double>()});
+  return out;
+}
+
+// Every coordinate printed with round-trip precision: equal text, equal doubles.
+void expect_same_polygon(const Polygon_2d& actual, const Polygon_2d& expected) {
+  ASSERT_EQ(actual.size(), expected.size());
+  for (std::size_t i = 0; i < actual.size(); ++i) {
+    ASSERT_EQ(polyblend::format_double(actual[i].x), polyblend::format_double(expected[i].x)) << "vertex " << i;
+    ASSERT_EQ(polyblend::format_double(actual[i].y), polyblend::format_double(expected[i].y)) << "vertex " << i;
+  }
+}
+
+json post(const Running_server& server, const std::string& path, const json& body, int expected_status = 200) {
+  const auto res = server.client().Post(path.c_str(), body.dump(), "application/json");
+  EXPECT_TRUE(res);
+  if (!res) return {};
+  EXPECT_EQ(res->status, expected_status) << res->body;
+  return json::parse(res->body);
+}
+
+// The shapes of a corpus set blended with one weight per shape.
+class View_server_set : public ::testing::Test {
+ protected:
+  View_server_set()
+      : files(polyblend_test::set_files("paper-bird-donkey-n200")),
+        session(polyblend::cli::uniform_spec(files, 200), polyblend::cli::read_shapes(files), {}),
+        server(session) {}
+
+  std::vector<std::string> files;
+  Spec_session session;
+  Running_server server;
+};
+
+TEST_F(View_server_set, BlendIsTheLibrarysBlendBitForBit) {
+  // The library's own hierarchy of the same shapes, blended by a fresh Blender.
+  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
+  const polyblend::Numeric_hierarchy h =
+      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+  for (const bool scaling : {false, true}) {
+    // Normalised once these sum to 1 - 2^-53: normalised twice they would change.
+    const std::vector<double> weights{0.4, 0.7};
+    const json answer = post(server, "/api/blend", {{"weights", {weights}}, {"scaling", {scaling}}});
+    expect_same_polygon(points_of(answer["points"]), polyblend::blend(h, weights, scaling));
+  }
+  const json linear = post(server, "/api/blend", {{"weights", {{2.0, 1.0}}}, {"method", "linear"}, {"compare", true}});
+  expect_same_polygon(points_of(linear["points"]), polyblend::linear_blend(h, {2.0, 1.0}));
+  expect_same_polygon(points_of(linear["linear"]), polyblend::linear_blend(h, {2.0, 1.0}));
+}
+
+TEST_F(View_server_set, PolyDownloadIsWritePolyOfTheBlend) {
+  const json settings = {{"weights", {{0.25, 0.75}}}};
+  const auto res = server.client().Post("/api/poly", settings.dump(), "application/json");
+  ASSERT_TRUE(res);
+  std::ostringstream expected;
+  polyblend::write_poly(expected, points_of(post(server, "/api/blend", settings)["points"]));
+  EXPECT_EQ(res->body, expected.str());
+}
+
+TEST_F(View_server_set, SpecDownloadReproducesTheFrame) {
+  const json settings = {{"weights", {{0.4, 0.9}}}, {"scaling", {true}}};
+  const Polygon_2d shown = points_of(post(server, "/api/blend", settings)["points"]);
+  const auto res = server.client().Post("/api/spec", settings.dump(), "application/json");
+  ASSERT_TRUE(res);
+  std::istringstream text(res->body);
+  polyblend::Blend_spec spec = polyblend::read_blend_spec(text, "frame.json");
+  ASSERT_EQ(spec.groups.size(), 1u);
+  EXPECT_EQ(spec.groups[0].weights, (std::vector<double>{0.4, 0.9}));
+  EXPECT_TRUE(spec.groups[0].scaling);
+  Spec_session again(std::move(spec), {}, {});
+  expect_same_polygon(again.frame(0.0), shown);
+}
+
+TEST_F(View_server_set, LevelShowsThePolygonAndTheTrianglesAboveIt) {
+  const int level = session.hierarchy().level_count() / 2;
+  const json answer = post(server, "/api/blend", {{"level", level}})["level"];
+  EXPECT_EQ(answer["level"], level);
+  const std::size_t size = answer["points"].size();
+  EXPECT_EQ(size, session.hierarchy().topology().polygon_at_level(level).size());
+  ASSERT_FALSE(answer["triangles"].empty());
+  for (const json& t : answer["triangles"]) {
+    EXPECT_GT(t[3].get<int>(), level);
+    for (int k = 0; k < 3; ++k) EXPECT_LT(t[k].get<std::size_t>(), size);
+  }
+}
+
+TEST_F(View_server_set, InfoDescribesTheSession) {
+  const auto res = server.client().Get("/api/info");
+  ASSERT_TRUE(res);
+  const json info = json::parse(res->body);
+  EXPECT_EQ(info["shapes"].size(), 2u);
+  EXPECT_EQ(info["shapes"][0]["points"].size(), 200u);
+  EXPECT_EQ(info["groups"].size(), 1u);
+  EXPECT_EQ(info["level_count"], session.hierarchy().level_count());
+  EXPECT_EQ(info["level_colours"].size(), static_cast<std::size_t>(session.hierarchy().level_count() + 1));
+  EXPECT_FALSE(info["morph"].get<bool>());
+}
+
+TEST_F(View_server_set, BadRequestsGet400WithAMessage) {
+  const std::string level_too_high = json{{"level", session.hierarchy().level_count() + 1}}.dump();
+  for (const std::string body :
+       {std::string("{"), std::string("[]"), std::string(R"({"weights": [[-1, 1]]})"),
+        std::string(R"({"weights": [[0, 0]]})"), std::string(R"({"weights": [[1]]})"),
+        std::string(R"({"weights": [[1e308, 1e308]]})"), std::string(R"({"weights": [[1, 2], [1, 2]]})"),
+        std::string(R"({"t": 2})"), std::string(R"({"sigma": 0})"), std::string(R"({"sigma": "4"})"),
+        std::string(R"({"level": 1.5})"), level_too_high, std::string(R"({"method": "cubic"})"),
+        std::string(R"({"scaling": [1]})"), std::string(R"({"compare": "yes"})"), std::string(R"({"wieghts": []})")}) {
+    const auto res = server.client().Post("/api/blend", body, "application/json");
+    ASSERT_TRUE(res) << body;
+    EXPECT_EQ(res->status, 400) << body;
+    EXPECT_FALSE(json::parse(res->body)["error"].get<std::string>().empty()) << body;
+  }
+  EXPECT_EQ(post(server, "/api/blend", json::object())["points"].size(), 200u);  // and it still serves
+}
+
+TEST_F(View_server_set, OversizedBodiesAreRefused) {
+  const std::string body = "{\"t\": 0" + std::string(polyblend::cli::view_request_limit, ' ') + "}";
+  const auto res = server.client().Post("/api/blend", body, "application/json");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 413);
+}
+
+TEST_F(View_server_set, ServesOnlyItsOwnFiles) {
+  httplib::Client client = server.client();
+  const auto page = client.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->body.find("<script src=\"view.js\">"), std::string::npos);
+  ASSERT_TRUE(client.Get("/view.js"));
+  EXPECT_EQ(client.Get("/view.js")->status, 200);
+  for (const char* path : {"/../CMakeLists.txt", "/%2e%2e/%2e%2e/CMakeLists.txt", "/..%2fCMakeLists.txt",
+                           "/web/index.html", "/view.js/../../CMakeLists.txt", "//etc/passwd", "/etc/passwd"}) {
+    const auto res = client.Get(path);
+    ASSERT_TRUE(res) << path;
+    EXPECT_EQ(res->status, 404) << path;
+    EXPECT_EQ(res->body.find("cmake_minimum_required"), std::string::npos) << path;
+  }
+}
+
+TEST_F(View_server_set, RequestsForAnotherHostAreRefused) {
+  // What a page on another site would send through a name that resolves to 127.0.0.1.
+  const auto res = server.client().Get("/api/info", {{"Host", "attacker.example:80"}});
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 403);
+}
+
+TEST(View_server, LoopbackAddresses) {
+  using polyblend::cli::is_loopback_address;
+  for (const char* local : {"127.0.0.1", "127.1.2.3", "::1", "::ffff:127.0.0.1"}) EXPECT_TRUE(is_loopback_address(local)) << local;
+  for (const char* remote : {"10.0.0.1", "192.168.1.2", "::ffff:10.0.0.1", "1127.0.0.1", "fe80::1", ""})
+    EXPECT_FALSE(is_loopback_address(remote)) << remote;
+}
+
+// A spec with groups: the server's blend is the weight field's.
+TEST(View_server, GroupBlendIsTheWeightFieldsBlend) {
+  Spec_session session(specs + "turkey-with-duck-head.json", {});
+  Running_server server(session);
+  const std::vector<std::vector<double>> weights{{0.2, 0.8, 0.0}, {0.1, 0.0, 0.9}};
+  const json answer = post(server, "/api/blend", {{"weights", weights}, {"sigma", 2.5}, {"scaling", {true, false}}});
+
+  std::vector<polyblend::Vertex_group> groups = polyblend::vertex_groups(session.spec());
+  groups[0].scaling = true;
+  const polyblend::Weight_field field(session.hierarchy().topology(), groups, 2.5, session.spec().epsilon);
+  polyblend::Blender blender(session.hierarchy());
+  expect_same_polygon(points_of(answer["points"]), blender.blend(field.mix(polyblend::Group_weights(weights))));
+}
+
+// A morph spec: a frame without weights is the spec's at time t, as `blend --spec --t` gives it.
+TEST(View_server, MorphFrameIsTheSpecsFrame) {
+  Spec_session session(specs + "dog-to-duck-via-turkey.json", {});
+  Running_server server(session);
+  const json answer = post(server, "/api/blend", {{"t", 0.35}});
+  Spec_session reference(specs + "dog-to-duck-via-turkey.json", {});
+  expect_same_polygon(points_of(answer["points"]), reference.frame(0.35));
+}
+
+}  // namespace
