@@ -33,7 +33,20 @@ polyblend_test(test_check_simple test_check_simple.cpp)
 polyblend_test(test_wkt_svg test_wkt_svg.cpp)
 polyblend_test(test_correspondence test_correspondence.cpp)
 
-# polyblend view: the server's API, in-process.
+# polyblend view: the server's API in-process, then the page in a real browser.
 polyblend_test(test_view_server test_view_server.cpp)
 target_link_libraries(test_view_server PRIVATE polyblend_cli_support PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
+# Playwright (tests/browser, `npm ci`) drives Debian's Chromium against
+# `polyblend view`; without either the test reports itself skipped (77).
+find_program(POLYBLEND_NODE node)
+if(POLYBLEND_NODE)
+  add_test(NAME view_browser
+    COMMAND ${POLYBLEND_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/view.test.mjs
+            --cli $<TARGET_FILE:polyblend_cli> --data ${POLYBLEND_TEST_DATA_DIR}
+            --examples ${PROJECT_SOURCE_DIR}/examples --work ${CMAKE_CURRENT_BINARY_DIR}/view_browser)
+  set_tests_properties(view_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+else()
+  add_test(NAME view_browser COMMAND ${CMAKE_COMMAND} -E echo "no node")
+  set_tests_properties(view_browser PROPERTIES DISABLED TRUE)
+endif()

@@ -7,4 +7,11 @@ sudo_if_needed apt-get update -qq
 sudo_if_needed apt-get install -y -qq --no-install-recommends \
   cmake make g++ ccache \
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev \
-  libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config \
+  libcpp-httplib-dev chromium
+# The browser test of `polyblend view`: Node.js and Playwright's library
+# (no browser download: it drives the Chromium above).
+if ! command -v npm >/dev/null; then
+  sudo_if_needed apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+(cd "$(dirname "$0")/../tests/browser" && npm ci --no-audit --no-fund --loglevel=error)
