@@ -100,7 +100,7 @@ const looks = {
   blended: { ...thin, fill: "#3b7dd8", "fill-opacity": 0.35, stroke: "#123", "stroke-width": 1.5 },
   faint: { ...thin, fill: "none", stroke: "#3b7dd8", "stroke-opacity": 0.6, "stroke-width": 1 },
   level: { ...thin, fill: "none", stroke: "#111", "stroke-width": 1.5 },
-  triangles: { ...thin, stroke: "#333", "stroke-width": 0.3 },
+  triangles: { stroke: "none" },  // thousands of thin triangles: outlines would grey them all
   run: { ...thin, fill: "none", "stroke-width": 3 },
 };
 
@@ -172,6 +172,9 @@ function setLook(e, look) {
 
 function render(result) {
   drawing.blend.shape.setAttribute("d", pathData(result.points));
+  $("blend-caption").textContent = result.level
+    ? `hierarchical blend (outline) and its hierarchy at level ${result.level.level}: triangles coloured by level`
+    : "hierarchical blend";
   drawLevel(drawing.blend, result.level);
   $("linear-figure").hidden = !result.linear;
   if (result.linear) drawing.linear.shape.setAttribute("d", pathData(result.linear));
@@ -221,6 +224,7 @@ function groupControls(group, g) {
     });
     row.append(label, input, output);
     box.appendChild(row);
+    output.textContent = group.weights[s].toFixed(3);
   });
   box.appendChild(groupFlags(group, g));
   return box;
@@ -257,7 +261,8 @@ function thumbnails() {
     const svg = document.createElementNS(SVG, "svg");
     const g = frameSvg(svg, [shape.points]);
     element("path", { ...looks.blended, d: pathData(shape.points) }, g);
-    for (const group of state.info.groups)
+    // Like the paper's Fig. 2: the vertices coloured by group, where there are groups.
+    for (const group of state.info.groups.length > 1 ? state.info.groups : [])
       for (const [first, last] of group.ranges)
         element("polyline", { ...looks.run, stroke: group.colour,
                               points: shape.points.slice(first, last + 1).map((p) => p.join(",")).join(" ") }, g);

@@ -148,7 +148,7 @@ async function checkUniformSet(context, measurements) {
     const svg = readFileSync(await download(page, "#download-svg", "frame.svg"), "utf8");
     assert.match(svg, /<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
 
-    await drag(page, "#level", 0.97);
+    await drag(page, "#level", 0.55);
     await page.screenshot({ path: work("view.png") });
     if (args.screenshot) copyFileSync(work("view.png"), args.screenshot);
     await page.keyboard.press("Home");
