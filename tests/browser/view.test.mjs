@@ -12,7 +12,9 @@ import path from "node:path";
 import assert from "node:assert/strict";
 
 // Skipped where the tools are missing, unless the caller (CI) requires the test.
-const SKIP = process.env.POLYBLEND_VIEW_BROWSER_REQUIRED ? 1 : 77;
+const required = Boolean(process.env.POLYBLEND_VIEW_BROWSER_REQUIRED);
+const SKIP = required ? 1 : 77;
+const cannotRun = required ? "failed: required but cannot run" : "skipped";
 const chromiumPath = process.env.CHROMIUM || "/usr/bin/chromium";
 const args = Object.fromEntries(
   process.argv.slice(2).reduce((pairs, a, i, all) => (a.startsWith("--") ? [...pairs, [a.slice(2), all[i + 1]]] : pairs), []));
@@ -21,11 +23,11 @@ let chromium;
 try {
   ({ chromium } = await import("playwright-core"));
 } catch {
-  console.log("view browser test: skipped: playwright-core is not installed (npm ci in tests/browser)");
+  console.log(`view browser test: ${cannotRun}: playwright-core is not installed (npm ci in tests/browser)`);
   process.exit(SKIP);
 }
 if (!existsSync(chromiumPath)) {
-  console.log(`view browser test: skipped: no Chromium at ${chromiumPath} (apt-get install chromium)`);
+  console.log(`view browser test: ${cannotRun}: no Chromium at ${chromiumPath} (apt-get install chromium)`);
   process.exit(SKIP);
 }
 
