@@ -26,6 +26,8 @@ void add_resample(CLI::App& app, int& exit_code);
 
 /// polyblend eval: the quality table of a morph (src/cli/eval.cpp).
 void add_eval(CLI::App& app, int& exit_code);
+/// Adds `polyblend view`, the interactive blend in the browser (src/cli/view.cpp).
+void add_view(CLI::App& app, int& exit_code);
 
 }  // namespace polyblend::cli
 
