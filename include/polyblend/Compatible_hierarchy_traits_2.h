@@ -26,13 +26,12 @@ struct Compatible_hierarchy_traits_2 {
   using FT = typename Kernel::FT;                    ///< the number type of the coordinates
   using Point_2 = typename Kernel::Point_2;          ///< the point type of the shapes
   using Segment_2 = typename Kernel::Segment_2;      ///< an edge, for intersection tests
-  using Triangle_2 = typename Kernel::Triangle_2;    ///< the triangle of an insertion, for intersection tests
   using Orientation_2 = typename Kernel::Orientation_2;  ///< the removal and insertion tests, angle classes
   /// A collinear vertex, a point on an open edge.
   using Collinear_are_strictly_ordered_along_line_2 = typename Kernel::Collinear_are_strictly_ordered_along_line_2;
   using Compare_xy_2 = typename Kernel::Compare_xy_2;    ///< sorting points to find repeated vertices
   using Equal_2 = typename Kernel::Equal_2;              ///< point equality
-  using Do_intersect_2 = typename Kernel::Do_intersect_2;  ///< an edge crossing the triangle of an insertion
+  using Do_intersect_2 = typename Kernel::Do_intersect_2;  ///< an edge crossing a side of an insertion's triangle
   using Construct_barycenter_2 = typename Kernel::Construct_barycenter_2;  ///< refinement points on edges
   using Construct_bbox_2 = typename Kernel::Construct_bbox_2;  ///< a box enclosing the exact point, for the grid
   using Compute_x_2 = typename Kernel::Compute_x_2;  ///< the x coordinate as FT

@@ -101,8 +101,7 @@ class Exact_state {
       const Point_2 &p = shape.points[e], &q = shape.points[ring_.next(e)];
       if (e == before_a) return in_closed_cone(pa, pb, m, p);  // edge (p, a) leaves a
       if (e == b) return in_closed_cone(pb, pa, m, q);         // edge (b, q) leaves b
-      return traits_.do_intersect_2_object()(typename Traits::Triangle_2(pa, m, pb),
-                                             typename Traits::Segment_2(p, q));
+      return segment_meets_closed_triangle(o, pa, m, pb, p, q);
     });
     return !edge_meets;
   }
@@ -169,6 +168,19 @@ class Exact_state {
                           const Point_2& x) const {
     const CGAL::Orientation away = CGAL::opposite(o);
     return orientation(p, q, x) != away && orientation(q, r, x) != away && orientation(r, p, x) != away;
+  }
+
+  // Whether segment (p, q) meets the closed triangle (a, m, b) of orientation
+  // o: an end inside, or a side met. Predicates only: the triangle of a
+  // midpoint is a sliver, on which a constructive test would compute with
+  // exact rationals.
+  bool segment_meets_closed_triangle(CGAL::Orientation o, const Point_2& a, const Point_2& m, const Point_2& b,
+                                     const Point_2& p, const Point_2& q) const {
+    if (in_closed_triangle(o, a, m, b, p) || in_closed_triangle(o, a, m, b, q)) return true;
+    using Segment_2 = typename Traits::Segment_2;
+    const auto meets = traits_.do_intersect_2_object();
+    const Segment_2 pq(p, q);
+    return meets(pq, Segment_2(a, m)) || meets(pq, Segment_2(m, b)) || meets(pq, Segment_2(b, a));
   }
 
   // Whether the ray from apex through x lies in the closed cone spanned by the
