@@ -61,6 +61,8 @@ void register_corpus_benchmarks() {
     const Shapes& shapes = *inputs.back();
     hierarchies.push_back(std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes))));
     const Numeric_hierarchy& h = *hierarchies.back();
+    benchmark::RegisterBenchmark(("BM_construct/" + name).c_str(), construct, std::cref(shapes), true)
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_construct_plain/" + name).c_str(), construct, std::cref(shapes), false)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);

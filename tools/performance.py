@@ -67,12 +67,53 @@ def main():
         lines.append(f"| {s} | {int(b['triangles'])} | {microseconds(b):.2f} | {microseconds(linear):.3f} | "
                      f"{microseconds(b) / microseconds(linear):.0f}x |")
 
-    lines += ["", "## Construction (size restriction off)", "", "| set | vertices | shapes | time (ms) |",
-              "|---|---|---|---|"]
+    lines += ["", "## Blending with self-intersection repair", "",
+              "Frames that need no repair (the animation's simple frames), with repair off and on, and a "
+              "frame that needs it (equal weights), in the same run:", "",
+              "| set | plain (us) | repair, idle (us) | ratio | equal weights, repaired (us) |",
+              "|---|---|---|---|---|"]
     for name, b in sorted(results.items()):
-        if name.startswith("BM_construct_plain/"):
-            lines.append(f"| {name.split('/', 1)[1]} | {int(b['vertices'])} | {int(b['shapes'])} | "
-                         f"{microseconds(b) / 1e3:.2f} |")
+        if not name.startswith("BM_blend_simple_frames/"):
+            continue
+        s = name.split("/", 1)[1]
+        idle = results["BM_blend_repair_idle/" + s]
+        needed = results["BM_blend_repair_equal_weights/" + s]
+        lines.append(f"| {s} | {microseconds(b):.2f} | {microseconds(idle):.2f} | "
+                     f"{microseconds(idle) / microseconds(b):.1f}x | {microseconds(needed):.0f} |")
+
+    lines += ["", "## Construction", "",
+              "`BM_construct` with the size restriction (d_max included: the largest turning-function "
+              "distance of the shapes, on copies of at most 4000 points), `BM_construct_plain` without it:",
+              "", "| set | vertices | shapes | with size restriction (ms) | plain (ms) |", "|---|---|---|---|---|"]
+    for name, b in sorted(results.items()):
+        if name.startswith("BM_construct/"):
+            s = name.split("/", 1)[1]
+            plain = results["BM_construct_plain/" + s]
+            lines.append(f"| {s} | {int(b['vertices'])} | {int(b['shapes'])} | {microseconds(b) / 1e3:.2f} | "
+                         f"{microseconds(plain) / 1e3:.2f} |")
+
+    reduce = {n.split("/")[0]: {} for n in results if n.startswith("BM_reduce_polygon_")}
+    for n, b in results.items():
+        if n.startswith("BM_reduce_polygon_"):
+            reduce[n.split("/")[0]][int(n.split("/")[1])] = microseconds(b) / 1e3
+    lines += ["", "## One polygon down to its root triangle, against CGAL's simplifier", "",
+              "`BM_reduce_polygon_polyblend`: the construction with one shape and no size restriction; "
+              "`BM_reduce_polygon_cgal`: `CGAL::Polyline_simplification_2::simplify` with "
+              "`Stop_below_count_threshold(3)`, on the same polygon (Greece resampled to N):", "",
+              "| N | polyblend (ms) | CGAL (ms) | ratio |", "|---|---|---|---|"]
+    for n in sorted(reduce.get("BM_reduce_polygon_polyblend", {})):
+        ours, cgal = reduce["BM_reduce_polygon_polyblend"][n], reduce["BM_reduce_polygon_cgal"][n]
+        lines.append(f"| {n} | {ours:.2f} | {cgal:.2f} | {ours / cgal:.2f} |")
+
+    scaling = sorted((int(n.split("/")[1]), microseconds(b)) for n, b in results.items()
+                     if n.startswith("BM_construct_scaling/") and n.endswith("_median"))
+    lines += ["", "## Construction against N", "",
+              "`BM_construct_scaling`: Greece, Italy and Japan resampled to N corresponding vertices, the "
+              "size restriction on, d_max computed beforehand (its cost stops growing at 4000 points):", "",
+              "| N | time (ms) |", "|---|---|"]
+    lines += [f"| {n} | {t / 1e3:.1f} |" for n, t in scaling]
+    if len(scaling) > 1:
+        lines += ["", f"Fitted exponent: time ~ N^{fitted_exponent(scaling):.2f}."]
 
     turning = sorted((int(n.split("/")[1]), microseconds(b)) for n, b in results.items()
                      if n.startswith("BM_turning_distance/"))
