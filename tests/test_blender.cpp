@@ -1,5 +1,6 @@
 // Tests of Numeric_hierarchy, the triangle blend, Blender and linear_blend on
 // hierarchies written by hand or by a simple removal pattern.
+#include "allocation_counter.h"
 #include "test_geometry.h"
 
 #include <polyblend/Blender.h>
@@ -20,20 +21,6 @@
 #include <new>
 #include <vector>
 
-#if !defined(__SANITIZE_ADDRESS__)
-// Counts heap allocations, to check that a frame allocates nothing.
-namespace {
-std::atomic<long> allocation_count{0};
-}
-void* operator new(std::size_t size) {
-  ++allocation_count;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// Out of line, so that the compiler does not pair the inlined free() with new.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
 
 namespace {
 

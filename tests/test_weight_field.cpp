@@ -1,6 +1,7 @@
 // Tests of the weight propagation (Weight_field), the per-frame mixing and
 // the keyframed weights (Weight_track), on a hierarchy written by hand and on
 // corpus hierarchies.
+#include "allocation_counter.h"
 #include "test_geometry.h"
 #include "test_support.h"
 
@@ -17,20 +18,6 @@
 #include <new>
 #include <vector>
 
-#if !defined(__SANITIZE_ADDRESS__)
-// Counts heap allocations, to check that a frame allocates nothing.
-namespace {
-std::atomic<long> allocation_count{0};
-}
-void* operator new(std::size_t size) {
-  ++allocation_count;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// Out of line, so that the compiler does not pair the inlined free() with new.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
 
 namespace {
 
