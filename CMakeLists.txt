@@ -18,6 +18,7 @@ endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -55,7 +56,7 @@ target_include_directories(polyblend PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 # nlohmann-json is header-only and used in src/ only: nothing of it is exported.
-target_link_libraries(polyblend PUBLIC CGAL::CGAL PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+target_link_libraries(polyblend PUBLIC CGAL::CGAL Threads::Threads PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   $<BUILD_INTERFACE:PkgConfig::CAIRO>)
 # A static library's private dependencies are linked by its users too.
 target_link_libraries(polyblend INTERFACE $<INSTALL_INTERFACE:cairo>)

@@ -117,6 +117,8 @@ class Compatible_hierarchy_2 {
 
 /// The largest turning-function distance between two of `shapes` (0 for one
 /// shape), on copies resampled to `resample_size` vertices where larger.
+/// The pairs are computed on up to std::thread::hardware_concurrency()
+/// threads; the result does not depend on how many.
 double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size);
 
 /// Throws Invalid_input unless every shape is a simple polygon with at least
