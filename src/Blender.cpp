@@ -122,6 +122,16 @@ double checked_weight_sum(const std::vector<double>& weights, std::size_t n) {
   return checked_weight_sum(weights.data(), n, npos);
 }
 
+// The share of one shape in a row of weights: weight / sum, or 0 below 2^-500.
+// So small a share moves the blend by far less than the rounding of doubles,
+// but its products with the lengths of the blend's range (limits.h) would
+// fall below the normal doubles, where the blend's divisions by group base
+// lengths overflow into points that are not finite.
+double blend_share(double weight, double sum) {
+  const double share = weight / sum;
+  return share < 0x1p-500 ? 0.0 : share;
+}
+
 // The polynomial with the coefficients `c` (lowest degree first) at z, given
 // z, z^2, z^4 and z^8, by Estrin's scheme: neighbouring terms pair up with z,
 // the pairs with z^2, and so on, so that the dependency chain is short.
@@ -304,7 +314,7 @@ void Blender::plan_placement_order() {
 Blender::Frame_weights Blender::load(const std::vector<double>& weights, bool scaling) {
   const std::size_t n = hierarchy_->shape_count();
   const double sum = checked_weight_sum(weights, n);
-  for (std::size_t s = 0; s < n; ++s) shape_weights_[2 * s] = shape_weights_[2 * s + 1] = weights[s] / sum;
+  for (std::size_t s = 0; s < n; ++s) shape_weights_[2 * s] = shape_weights_[2 * s + 1] = blend_share(weights[s], sum);
   scaling_weights_[0] = 1.0;
   return {shape_weights_.data(), 0, internal::heaviest_shape(n, shape_weights_.data(), 2),
           scaling ? scaling_weights_.data() : nullptr, 0};
@@ -325,7 +335,7 @@ Blender::Frame_weights Blender::load(const Triangle_weights& weights) {
     const double* row = weights.shape.data() + t * n;
     const double sum = checked_weight_sum(row, n, t);
     const std::size_t k = h.slot(t);
-    for (std::size_t s = 0; s < n; ++s) shape_weights_[(k / 2 * n + s) * 2 + k % 2] = row[s] / sum;
+    for (std::size_t s = 0; s < n; ++s) shape_weights_[(k / 2 * n + s) * 2 + k % 2] = blend_share(row[s], sum);
     const double ws = weights.scaling[t];
     if (!(ws >= 0 && ws <= 1))
       throw Invalid_input(npos, npos, triangle_prefix(t) + "scaling weight " + number_text(ws) + " is not in [0, 1]");

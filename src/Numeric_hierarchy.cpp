@@ -1,6 +1,7 @@
 #include <polyblend/Invalid_input.h>
 #include <polyblend/Numeric_hierarchy.h>
 #include <polyblend/internal/blend_triangle.h>
+#include <polyblend/limits.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,9 +34,12 @@ void Numeric_hierarchy::check_points() const {
       throw Invalid_input(s, Invalid_input::npos,
                           "has " + std::to_string(points_[s].size()) + " points, the hierarchy has " +
                               std::to_string(v_count) + " vertices");
-    for (std::size_t v = 0; v < v_count; ++v)
-      if (!std::isfinite(points_[s][v].x) || !std::isfinite(points_[s][v].y))
-        throw Invalid_input(s, v, "coordinate is not finite");
+    for (std::size_t v = 0; v < v_count; ++v) {
+      const Point_2d& p = points_[s][v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Invalid_input(s, v, "coordinate is not finite");
+      if (std::max(std::abs(p.x), std::abs(p.y)) > max_blend_coordinate)
+        throw Invalid_input(s, v, "a coordinate is beyond 1e75 in magnitude, the range of the blend; scale the shapes down");
+    }
   }
 }
 
@@ -107,6 +111,10 @@ void Numeric_hierarchy::measure_triangles() {
     for (std::size_t s = 0; s < n; ++s) {
       const Polygon_2d& p = points_[s];
       const internal::Triangle_measure m = internal::measure_triangle(p[base_start_[k]], p[detail_[k]], p[base_end_[k]]);
+      if (!(0.5 * (m.at_start + m.at_end) >= min_blend_length))
+        throw Invalid_input(s, Invalid_input::npos,
+                            "triangle " + std::to_string(order_[k]) +
+                                " has a base shorter than 1e-75, the shortest the blend takes; scale the shapes up");
       Slot_pair& pair = pairs_[k / 2 * n + s];
       const std::size_t lane = k % 2;
       pair.at_apex[lane] = m.at_apex;

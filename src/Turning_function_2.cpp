@@ -25,21 +25,39 @@ double cross(const Point_2d& u, const Point_2d& v) { return u.x * v.y - u.y * v.
 
 double dot(const Point_2d& u, const Point_2d& v) { return u.x * v.x + u.y * v.y; }
 
-// The edge vectors in input order (edge v goes from vertex v to vertex v+1),
-// refusing what has no turning function.
-std::vector<Point_2d> checked_edges(const Polygon_2d& polygon, std::size_t shape) {
+// The polygon, refused unless it has at least 3 vertices and finite
+// coordinates, scaled by the power of two that brings its largest coordinate
+// magnitude into [1, 2). The turning function does not depend on the scale,
+// and scaling by a power of two is exact (short of results below the normal
+// range, far below the polygon's size), while the edges, the area and its
+// error bound then neither overflow nor underflow, whatever the scale of the
+// input: near the ends of the double range the shoelace products would.
+Polygon_2d checked_normalised(const Polygon_2d& polygon, std::size_t shape) {
   const std::size_t n = polygon.size();
   if (n < 3)
     throw Invalid_input(shape, Invalid_input::npos,
                         "a polygon needs at least 3 vertices, this one has " + std::to_string(n));
-  for (std::size_t v = 0; v < n; ++v)
+  double largest = 0.0;
+  for (std::size_t v = 0; v < n; ++v) {
     if (!std::isfinite(polygon[v].x) || !std::isfinite(polygon[v].y))
       throw Invalid_input(shape, v, "non-finite coordinate");
+    largest = std::max({largest, std::abs(polygon[v].x), std::abs(polygon[v].y)});
+  }
+  if (largest == 0.0) return polygon;  // every vertex at the origin: refused as zero-length edges
+  const int exponent = std::ilogb(largest);
+  Polygon_2d out;
+  out.reserve(n);
+  for (const Point_2d& p : polygon) out.push_back({std::scalbn(p.x, -exponent), std::scalbn(p.y, -exponent)});
+  return out;
+}
+
+// The edge vectors in input order (edge v goes from vertex v to vertex v+1)
+// of a normalised polygon, refusing a zero-length edge.
+std::vector<Point_2d> checked_edges(const Polygon_2d& polygon, std::size_t shape) {
+  const std::size_t n = polygon.size();
   std::vector<Point_2d> edges(n);
   for (std::size_t v = 0; v < n; ++v) {
     edges[v] = difference(polygon[(v + 1) % n], polygon[v]);
-    if (!std::isfinite(edges[v].x) || !std::isfinite(edges[v].y))
-      throw Invalid_input(shape, v, "the edge to the next vertex overflows (coordinates too large)");
     if (edges[v].x == 0.0 && edges[v].y == 0.0)
       throw Invalid_input(shape, v, "zero-length edge: the next vertex is the same point");
   }
@@ -105,7 +123,7 @@ Turning_function turning_function_of_edges(const std::vector<Point_2d>& edges) {
 }
 
 Turning_function checked_turning_function(const Polygon_2d& polygon, std::size_t shape) {
-  return turning_function_of_edges(counterclockwise_edges(polygon, shape));
+  return turning_function_of_edges(counterclockwise_edges(checked_normalised(polygon, shape), shape));
 }
 
 // The jump of the extended turning function at each breakpoint: the turn at

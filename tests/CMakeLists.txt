@@ -40,3 +40,4 @@ if(TARGET doc)
     COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${POLYBLEND_DOXYFILE}
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DFAIL_ON_WARNINGS=ON -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
 endif()
+polyblend_test(test_robustness test_robustness.cpp)

@@ -235,6 +235,21 @@ TEST(TurningFunction, EdgeBelowTheResolutionLeavesNoPiece) {
   EXPECT_NEAR(f.angles[1], pi / 2.0, 1e-15);
 }
 
+// Measured scaled to a size near 1, a polygon has its turning function at
+// any scale, also where its edges or its area overflow or underflow doubles.
+TEST(TurningFunction, AnyScaleGivesTheSameFunction) {
+  const Polygon_2d triangle{{-1, 0}, {1, 0}, {0, 1}};
+  const Turning_function f = turning_function(triangle);
+  for (const double scale : {0x1p-1070, 0x1p-600, 0x1p600, 0x1p1023}) {
+    Polygon_2d scaled;
+    for (const Point_2d& p : triangle) scaled.push_back({p.x * scale, p.y * scale});
+    const Turning_function g = turning_function(scaled);
+    EXPECT_EQ(g.breakpoints, f.breakpoints) << scale;
+    EXPECT_EQ(g.angles, f.angles) << scale;
+  }
+  EXPECT_NO_THROW(turning_function({{-1e308, 0}, {1e308, 0}, {0, 1}}));
+}
+
 TEST(TurningFunction, RefusesWhatHasNoTurningFunction) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();
@@ -252,7 +267,6 @@ TEST(TurningFunction, RefusesWhatHasNoTurningFunction) {
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, inf}, {0, 1}}), 1u);
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 0}, {1, 0}, {0, 1}}), 1u);
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 0}, {0, 1}, {0, 0}}), 3u);
-  EXPECT_EQ(vertex_of_error({{-1e308, 0}, {1e308, 0}, {0, 1}}), 0u);
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 1}, {3, 3}}), Invalid_input::npos);
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), Invalid_input::npos);
   EXPECT_THROW(turning_function({{0, 0}, {1, 0}}), std::invalid_argument);

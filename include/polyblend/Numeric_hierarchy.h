@@ -33,8 +33,10 @@ class Numeric_hierarchy {
   /// `points[s]` holds the points of shape s indexed by vertex id, one for
   /// every vertex of the topology (inserted ones included). Throws
   /// Invalid_input when there is no shape, a shape has the wrong number of
-  /// points, a coordinate is not finite, or the topology is inconsistent (no
-  /// triangle, a vertex id out of range, a parent that is not at a higher level).
+  /// points, a coordinate is not finite or beyond max_blend_coordinate, a
+  /// triangle's base is shorter than min_blend_length (limits.h), or the
+  /// topology is inconsistent (no triangle, a vertex id out of range, a
+  /// parent that is not at a higher level).
   Numeric_hierarchy(Hierarchy_topology topology, std::vector<Polygon_2d> points);
 
   /// The number of shapes n.

@@ -45,9 +45,10 @@ struct Turning_function {
 ///
 /// Throws Invalid_input (a `std::invalid_argument`) naming the vertex for
 /// fewer than 3 vertices, a non-finite coordinate, a zero-length edge (vertex
-/// `v` equal to vertex `v+1`, or the last equal to the first), an edge vector
-/// that overflows, or an area that is zero or too small for its sign to be
-/// known in double precision.
+/// `v` equal to vertex `v+1`, or the last equal to the first), or an area
+/// that is zero or too small for its sign to be known in double precision.
+/// The polygon is measured scaled by a power of two to a size near 1, so
+/// any scale within the double range gives the same function.
 Turning_function turning_function(const Polygon_2d& polygon);
 
 /// The minimiser of the turning-function distance between `P` and `Q`.

@@ -22,6 +22,7 @@
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
+#include <polyblend/limits.h>
 #include <polyblend/resample.h>
 #include <polyblend/verify_hierarchy.h>
 
