@@ -383,3 +383,40 @@ TEST_F(Cli, ResampleRefusesBadAnchorsWithExitTwo) {
     EXPECT_TRUE(contains(r.output, c.expected)) << c.keep << ": " << r.output;
   }
 }
+
+// Hostile input on the command line: every refusal is exit 2 and one line
+// that names the file (with its line or field where it applies) or the flag.
+TEST_F(Cli, HostileInputGetsExitTwoAndOneLineNamingTheCulprit) {
+  const std::string square = write("square.poly", "4\n0 0\n1 0\n1 1\n0 1\n");
+  const std::string garbage = write("garbage.poly", std::string("\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 16));
+  const std::string huge_count = write("huge.poly", "1000000000\n0 0\n1 0\n0 1\n");
+  const std::string json_garbage = write("garbage.json", "\xef\xbb\xbf{\"format\": \x01}");
+  const std::string deep_json = write("deep.json", std::string(100000, '[') + std::string(100000, ']'));
+  const std::string spec = std::string(POLYBLEND_TEST_DATA_DIR) + "/../../examples/specs/turkey-with-duck-head.json";
+  const struct {
+    std::string arguments;
+    std::string expected;
+  } cases[] = {
+      {"hierarchy " + garbage + " -o " + path("h.json"), garbage + ":1: expected the vertex count"},
+      {"hierarchy " + square + " " + huge_count + " -o " + path("h.json"),
+       huge_count + ":1: the file declares 1000000000 vertices, more than the 1000000"},
+      {"verify " + json_garbage, json_garbage + ": not valid JSON"},
+      {"verify " + deep_json, deep_json + ":1: nested more than 64 levels deep"},
+      {"hierarchy " + path("missing.poly") + " -o " + path("h.json"), "File does not exist: " + path("missing.poly")},
+      {"blend " + square + " " + square + " -o " + path("no/such/dir/b.svg"),
+       path("no/such/dir/b.svg") + ": cannot open the file for writing"},
+      {"morph " + spec + " --frames 2 -o " + path("no/such/dir/m.svg"), path("no/such/dir/m.svg") + ": cannot open"},
+      {"hierarchy " + square + " --frobnicate -o " + path("h.json"), "--frobnicate"},
+      {"blend --spec " + spec + " " + square + " -o " + path("b.svg"), "--spec: a spec names its own shapes"},
+      {"blend " + square + " --method linear --repair -o " + path("b.svg"), "--repair: repair works on hierarchical"},
+      {"blend " + square + " --method nope -o " + path("b.svg"), "--method"},
+      {"hierarchy " + square + " --max-created -5 -o " + path("h.json"), "--max-created"},
+      {"blend " + square + " " + square + " -w 0.5,nan -o " + path("b.svg"), "--weights"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = run(c.arguments);
+    EXPECT_EQ(r.code, 2) << c.arguments << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, c.expected)) << c.arguments << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.arguments << ": " << r.output;
+  }
+}

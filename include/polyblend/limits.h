@@ -1,11 +1,36 @@
 /// \file
-/// The numeric range of the blend (doc/blending.md, limits).
+/// The caps on input that keep every reader, and so every command, bounded
+/// in time and memory (doc/reliability.md), and the numeric range of the
+/// blend (doc/blending.md, limits).
 #ifndef POLYBLEND_LIMITS_H
 #define POLYBLEND_LIMITS_H
 
 #include <cstddef>
 
 namespace polyblend {
+
+/// The most vertices of one shape that the readers of .poly, WKT and SVG
+/// accept. A .poly file declaring more is refused at its count, before
+/// anything is allocated. doc/reliability.md has the measured memory of
+/// large constructions.
+constexpr std::size_t max_file_vertices = 1'000'000;
+
+/// The largest text the readers take in whole (hierarchy JSON, blend specs,
+/// WKT, SVG files): a parsed JSON tree takes about ten times its text.
+constexpr std::size_t max_text_bytes = std::size_t{256} << 20;
+
+/// The deepest nesting of arrays and objects in a JSON file (hierarchy JSON
+/// needs 4 levels, a blend spec 5): the parsed tree is copied recursively.
+constexpr std::size_t max_json_depth = 64;
+
+/// The most members of one JSON object: an object that keeps its members in
+/// file order finds a key by a linear search, so many members would take
+/// quadratic time.
+constexpr std::size_t max_json_object_members = 10'000;
+
+/// The most frames a morph renders (a spec's `frames`, `--frames`,
+/// `--strip`): every frame is kept until the output is written.
+constexpr std::size_t max_frames = 10'000;
 
 /// The largest coordinate magnitude that the blend takes: its edge lengths
 /// square differences of coordinates and its triangle heights multiply four

@@ -13,6 +13,7 @@
 #include <polyblend/io/svg.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
+#include <polyblend/limits.h>
 #include <polyblend/verify_hierarchy.h>
 
 #include <chrono>
@@ -67,7 +68,9 @@ struct Construction_flags {
     sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
     sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
         ->check(CLI::NonNegativeNumber);
-    sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)");
+    // The check refuses a negative count, which the conversion would wrap around.
+    sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)")
+        ->check(CLI::NonNegativeNumber);
   }
   Compatible_hierarchy_options options() const {
     Compatible_hierarchy_options o;
@@ -515,8 +518,10 @@ void add_morph(CLI::App& app, int& exit_code) {
   sub->add_option("spec", cmd->spec_path, "The spec (doc/weights.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("-o,--output", cmd->output,
                   "morph.svg (animated), frames/%04d.svg or frames/%04d.png (default: the spec's output)");
-  sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(CLI::PositiveNumber);
-  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(CLI::PositiveNumber);
+  // Every frame is kept until the output is written, so the count is capped.
+  const CLI::Range frame_count(std::size_t{1}, max_frames);
+  sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(frame_count);
+  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(frame_count);
   sub->add_flag("--repair", cmd->repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
   cmd->pictures.add_to(sub);
   cmd->construction.add_to(sub);

@@ -4,6 +4,7 @@
 #include "shape_files.h"
 
 #include <polyblend/io/poly.h>
+#include <polyblend/limits.h>
 #include <polyblend/resample.h>
 
 #include <algorithm>
@@ -84,6 +85,9 @@ struct Resample_command {
 
   int run() const {
     if (n < 3) throw CLI::ValidationError("-n", "a polygon needs at least 3 vertices, not " + std::to_string(n));
+    if (n > max_file_vertices)
+      throw CLI::ValidationError("-n", std::to_string(n) + " vertices are more than the " +
+                                           std::to_string(max_file_vertices) + " that polyblend reads of a shape");
     Correspondence_options options;
     if (!keep.empty()) options.anchors = parse_keep(keep, inputs);
     options.align_starts = !no_align;
@@ -109,7 +113,9 @@ void add_resample(CLI::App& app, int& exit_code) {
   sub->add_option("shapes", cmd->inputs, "Outlines (.poly, .wkt or .svg), the first one the reference")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("-n,--vertices", cmd->n, "The vertex count of every output, at least 3")->required();
+  sub->add_option("-n,--vertices", cmd->n, "The vertex count of every output, at least 3")
+      ->required()
+      ->check(CLI::NonNegativeNumber);  // a negative count would wrap around
   sub->add_option("-o,--output", cmd->directory, "The directory to write DIR/<stem>.poly into, one per input")->required();
   sub->add_option("--keep", cmd->keep,
                   "Anchors of one input, SHAPE:I,J,... (shape in input order, vertex indices as read, from 0); "

@@ -1,5 +1,6 @@
-#include <polyblend/internal/weight_rules.h>
 #include <polyblend/io/blend_spec.h>
+#include <polyblend/internal/weight_rules.h>
+#include <polyblend/limits.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/poly.h>
 
@@ -11,6 +12,8 @@
 #include <initializer_list>
 #include <limits>
 #include <ostream>
+
+#include "parse_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -163,8 +166,8 @@ class Reader {
   }
 
   std::size_t count(const Json& value, const std::string& path, const char* what) const {
-    if (!value.is_number_integer() || value.get<long long>() < 0)
-      fail(path, std::string("expected ") + what + " (a non-negative integer)");
+    // JSON integers from 0 up are unsigned; a negative one is signed.
+    if (!value.is_number_unsigned()) fail(path, std::string("expected ") + what + " (a non-negative integer)");
     return value.get<std::size_t>();
   }
 
@@ -304,12 +307,7 @@ std::string weights_text(const Blend_spec_group& g) {
 
 Blend_spec read_blend_spec(std::istream& in, const std::string& source) {
   const Reader r(source);
-  Json root;
-  try {
-    root = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    r.fail("", std::string("not valid JSON (") + e.what() + ")");
-  }
+  const Json root = internal::parse_json(in, source, source.empty() ? "blend spec" : source);
   r.object(root, "",
            {"format", "version", "description", "shapes", "groups", "weights", "interpolation", "sigma", "epsilon",
             "frames", "output"});
@@ -348,6 +346,10 @@ void validate_against(const Blend_spec& spec, std::size_t vertex_count, std::siz
   if (auto reason = internal::check_sigma(spec.sigma)) spec_error(spec.source, "sigma", *reason);
   if (auto reason = internal::check_epsilon(spec.epsilon)) spec_error(spec.source, "epsilon", *reason);
   if (spec.frames == 0) spec_error(spec.source, "frames", "expected at least one frame");
+  if (spec.frames > max_frames)
+    spec_error(spec.source, "frames",
+               std::to_string(spec.frames) + " frames are more than the " + std::to_string(max_frames) +
+                   " a morph renders");
 }
 
 void write_blend_spec(std::ostream& out, const Blend_spec& spec, const std::string& directory) {

@@ -1,7 +1,11 @@
 #include <polyblend/io/hierarchy_json.h>
+#include <polyblend/internal/quoted.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
 
+#include "parse_json.h"
+
+#include <CGAL/Gmpq.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -62,8 +66,8 @@ class Reader {
   }
 
   std::size_t index(const Json& value, const std::string& path, std::size_t limit, const char* what) const {
-    if (!value.is_number_integer() || value.get<long long>() < 0)
-      fail(path, std::string("expected a non-negative integer (") + what + ")");
+    // JSON integers from 0 up are unsigned; a negative one is signed.
+    if (!value.is_number_unsigned()) fail(path, std::string("expected a non-negative integer (") + what + ")");
     const auto v = value.get<unsigned long long>();
     if (v >= limit) fail(path, std::string(what) + " " + std::to_string(v) + " is out of range (at most " + std::to_string(limit - 1) + ")");
     return static_cast<std::size_t>(v);
@@ -98,7 +102,17 @@ class Reader {
     if (slash == std::string::npos || !integer(text.substr(0, slash), true) || !integer(text.substr(slash + 1), false) ||
         text.find_first_not_of('0', slash + 1) == std::string::npos)
       fail(path, "expected a rational \"p/q\" of decimal integers (q > 0), found \"" + text + "\"");
-    return {std::stod(text.substr(0, slash)) / std::stod(text.substr(slash + 1)), text};
+    return {rational_value(text, path), text};
+  }
+
+  // The double of an exact rational whose parts may have any number of
+  // digits (a file of the exact kernel): computed exactly, not by dividing
+  // two rounded parts, which overflow long before the quotient does.
+  double rational_value(const std::string& text, const std::string& path) const {
+    const CGAL::Gmpq q(text);
+    if (CGAL::abs(q) > CGAL::Gmpq(std::numeric_limits<double>::max()))
+      fail(path, "the rational " + internal::quoted(text) + " is beyond the range of doubles");
+    return CGAL::to_double(q);
   }
 
   static std::string join(const std::string& path, const std::string& name) { return path.empty() ? name : path + "." + name; }
@@ -191,12 +205,7 @@ void write_hierarchy_json(const std::string& path, const Hierarchy_document& doc
 
 Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& source) {
   const Reader r(source);
-  Json root;
-  try {
-    root = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    r.fail("", std::string("not valid JSON (") + e.what() + ")");
-  }
+  const Json root = internal::parse_json(in, source, source);
   if (!root.is_object()) r.fail("", "expected a JSON object");
   if (r.field(root, "", "format") != "polyblend.hierarchy") r.fail("format", "expected \"polyblend.hierarchy\"");
   if (r.field(root, "", "version") != 1) r.fail("version", "unsupported version (this reader knows version 1)");

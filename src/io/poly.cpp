@@ -1,4 +1,6 @@
 #include <polyblend/io/poly.h>
+#include <polyblend/internal/quoted.h>
+#include <polyblend/limits.h>
 #include <polyblend/io/text_file.h>
 
 #include <charconv>
@@ -47,23 +49,36 @@ class Token_reader {
   std::size_t line_ = 0;
 };
 
-bool parse_double(const std::string& token, double& value) {
+// One coordinate of vertex i; the refusals say which rule the token breaks.
+double parse_coordinate(const Token_reader& reader, const std::string& token, std::size_t i) {
   const char* begin = token.data();
   const char* end = begin + token.size();
   if (begin != end && *begin == '+') ++begin;
+  double value = 0;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
-  return ec == std::errc() && ptr == end;
+  if (ec == std::errc::result_out_of_range)
+    reader.fail("vertex " + std::to_string(i) + ": the number " + internal::quoted(token) +
+                " is out of the range of doubles");
+  if (ec != std::errc() || ptr != end)
+    reader.fail("expected a number for vertex " + std::to_string(i) + ", found " + internal::quoted(token));
+  if (!std::isfinite(value))
+    reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate " + internal::quoted(token));
+  return value;
 }
 
 std::size_t parse_count(Token_reader& reader) {
   std::string token;
   if (!reader.next(token)) reader.fail(reader.line() + 1, "expected the vertex count, found an empty file");
   if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos)
-    reader.fail("expected the vertex count (a non-negative integer), found '" + token + "'");
+    reader.fail("expected the vertex count (a non-negative integer), found " + internal::quoted(token));
   unsigned long long count = 0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), count);
-  if (ec != std::errc() || ptr != token.data() + token.size() || count > (1ull << 40))
-    reader.fail("vertex count '" + token + "' is too large");
+  if (ec != std::errc() || ptr != token.data() + token.size())
+    reader.fail("vertex count " + internal::quoted(token) + " is too large");
+  // Refused here, before anything is allocated for the vertices.
+  if (count > max_file_vertices)
+    reader.fail("the file declares " + token + " vertices, more than the " + std::to_string(max_file_vertices) +
+                " that polyblend reads of a shape");
   return static_cast<std::size_t>(count);
 }
 
@@ -73,7 +88,7 @@ Polygon_2d read_poly(std::istream& in, const std::string& source) {
   Token_reader reader(in, source);
   const std::size_t count = parse_count(reader);
   Polygon_2d polygon;
-  polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // the data, not the header, decides the size
+  polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // a short file with a large count allocates little
   std::string token;
   for (std::size_t i = 0; i < count; ++i) {
     double xy[2];
@@ -81,13 +96,12 @@ Polygon_2d read_poly(std::istream& in, const std::string& source) {
       if (!reader.next(token))
         reader.fail(reader.line() + 1, "the file declares " + std::to_string(count) + " vertices but ends after " +
                                            std::to_string(i));
-      if (!parse_double(token, c)) reader.fail("expected a number for vertex " + std::to_string(i) + ", found '" + token + "'");
-      if (!std::isfinite(c)) reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate '" + token + "'");
+      c = parse_coordinate(reader, token, i);
     }
     polygon.push_back({xy[0], xy[1]});
   }
   if (reader.next(token))
-    reader.fail("unexpected data '" + token + "' after the " + std::to_string(count) + " declared vertices");
+    reader.fail("unexpected data " + internal::quoted(token) + " after the " + std::to_string(count) + " declared vertices");
   return polygon;
 }
 

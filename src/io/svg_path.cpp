@@ -1,11 +1,12 @@
 #include <polyblend/io/svg_path.h>
+#include <polyblend/internal/read_text.h>
+#include <polyblend/limits.h>
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -377,12 +378,17 @@ std::size_t piece_count(const Centre_arc& arc, double tolerance) {
   return piece_count(std::abs(arc.sweep) / step);
 }
 
-Polygon_2d flatten(const Subpath& subpath, double tolerance) {
+// The subpath as points, refused when it would have more than `room`, the
+// vertices that the cap on a shape leaves to it.
+Polygon_2d flatten(const Subpath& subpath, double tolerance, std::size_t room, const std::string& source) {
   Polygon_2d points{subpath.start};
   for (const Segment& segment : subpath.segments) {
     std::visit(
         [&](const auto& curve) {
           const std::size_t pieces = piece_count(curve, tolerance);
+          if (points.size() + pieces > room)
+            throw File_error(source + ": the path data gives more than " + std::to_string(max_file_vertices) +
+                             " vertices, the most polyblend reads of a shape");
           for (std::size_t i = 1; i < pieces; ++i)
             points.push_back(curve.point_at(static_cast<double>(i) / static_cast<double>(pieces)));
         },
@@ -462,7 +468,11 @@ Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options, 
   const std::vector<Subpath> subpaths = Path_parser(d, source).parse();
   const double tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance(subpaths);
   std::vector<Polygon_2d> contours;
-  for (const Subpath& subpath : subpaths) contours.push_back(flatten(subpath, tolerance));
+  std::size_t flattened = 0;
+  for (const Subpath& subpath : subpaths) {
+    contours.push_back(flatten(subpath, tolerance, max_file_vertices - flattened, source));
+    flattened += contours.back().size();
+  }
   Polygon_2d polygon = chosen_contour(std::move(contours), options, source);
   if (options.flip_y)
     for (Point_2d& p : polygon) p.y = 0.0 - p.y;  // not -p.y, which would turn 0 into -0
@@ -472,7 +482,7 @@ Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options, 
 Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw File_error(path + ": cannot open the file for reading");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = internal::read_text(in, path);
   const auto data = find_path_data(text);
   if (!data) throw File_error(path + ": no <path> element with a d attribute");
   const auto line = 1 + std::count(text.begin(), text.begin() + data->first, '\n');

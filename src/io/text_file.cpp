@@ -1,7 +1,10 @@
 #include <polyblend/Invalid_input.h>
+#include <polyblend/internal/read_text.h>
 #include <polyblend/io/text_file.h>
+#include <polyblend/limits.h>
 
 #include <fstream>
+#include <istream>
 
 namespace polyblend {
 
@@ -11,5 +14,21 @@ void write_text_file(const std::string& path, const std::string& text) {
   out << text;
   if (!out.flush()) throw File_error(path + ": writing failed");
 }
+
+namespace internal {
+
+std::string read_text(std::istream& in, const std::string& source) {
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    if (text.size() + static_cast<std::size_t>(in.gcount()) > max_text_bytes)
+      throw File_error(source + ": larger than " + std::to_string(max_text_bytes >> 20) +
+                       " MiB, the most polyblend reads of a text file");
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
+  return text;
+}
+
+}  // namespace internal
 
 }  // namespace polyblend

@@ -1,3 +1,6 @@
+#include <polyblend/internal/quoted.h>
+#include <polyblend/internal/read_text.h>
+#include <polyblend/limits.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/wkt.h>
 
@@ -6,10 +9,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <istream>
-#include <iterator>
 #include <string>
 #include <utility>
 
@@ -35,21 +36,8 @@ std::string upper_case(std::string text) {
   return text;
 }
 
-// Quoted, with bytes that would not print shown as \xNN so that the message
-// stays one readable line.
 std::string describe(const Token& token) {
-  if (token.kind == Token::end) return "the end of the input";
-  std::string out = "'";
-  for (unsigned char c : token.text) {
-    if (std::isprint(c)) {
-      out += static_cast<char>(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  return out + "'";
+  return token.kind == Token::end ? "the end of the input" : internal::quoted(token.text);
 }
 
 class Wkt_lexer {
@@ -151,6 +139,9 @@ Ring read_ring(Wkt_lexer& lexer) {
     const double x = to_number(lexer, ring.last);
     const double y = to_number(lexer, lexer.next());
     ring.points.push_back({x, y});
+    if (ring.points.size() > max_file_vertices + 1)  // the closing point aside
+      lexer.fail(ring.last, "the ring has more than " + std::to_string(max_file_vertices) +
+                                " vertices, the most polyblend reads of a shape");
     ring.closing = lexer.next();
     if (ring.closing.kind == Token::close) return ring;
     if (ring.closing.kind == Token::word)
@@ -178,7 +169,7 @@ Polygon_2d outline_of(const Wkt_lexer& lexer, Ring ring) {
 }  // namespace
 
 Polygon_2d read_wkt_polygon(std::istream& in, const std::string& source) {
-  Wkt_lexer lexer(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), source);
+  Wkt_lexer lexer(internal::read_text(in, source), source);
   read_polygon_keyword(lexer);
   read_polygon_opening(lexer);
   Polygon_2d outline = outline_of(lexer, read_ring(lexer));

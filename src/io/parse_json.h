@@ -1,0 +1,69 @@
+// Parsing a whole JSON file for the readers of hierarchies and specs
+// (private to the library: nlohmann-json is not part of its interface).
+#ifndef POLYBLEND_SRC_IO_PARSE_JSON_H
+#define POLYBLEND_SRC_IO_PARSE_JSON_H
+
+#include <polyblend/Invalid_input.h>
+#include <polyblend/internal/read_text.h>
+#include <polyblend/limits.h>
+
+#include <nlohmann/json.hpp>
+
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace polyblend::internal {
+
+/// Refuses JSON text nested deeper than max_json_depth or with an object of
+/// more than max_json_object_members members, before it is parsed: the
+/// parser's tree copies itself recursively (deep nesting would overflow the
+/// stack) and its ordered objects find keys by a linear search.
+inline void check_json_size(const std::string& text, const std::string& name) {
+  std::vector<std::size_t> members;  // per open array or object; npos for an array
+  constexpr std::size_t array = static_cast<std::size_t>(-1);
+  std::size_t line = 1;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (c == '\\') ++i;
+      in_string = c != '"';
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      members.push_back(c == '[' ? array : 0);
+      if (members.size() > max_json_depth)
+        throw File_error(name + ":" + std::to_string(line) + ": nested more than " + std::to_string(max_json_depth) +
+                         " levels deep");
+    } else if ((c == ']' || c == '}') && !members.empty()) {
+      members.pop_back();
+    } else if (c == ':' && !members.empty() && members.back() != array && ++members.back() > max_json_object_members) {
+      throw File_error(name + ":" + std::to_string(line) + ": an object with more than " +
+                       std::to_string(max_json_object_members) + " members");
+    }
+  }
+}
+
+/// The JSON tree of all of `in`, within the caps on text input (limits.h).
+/// Throws File_error starting with `name` for text beyond them, text that is
+/// not JSON and a number beyond the range of doubles (which the JSON grammar
+/// allows).
+inline nlohmann::ordered_json parse_json(std::istream& in, const std::string& source, const std::string& name) {
+  const std::string text = read_text(in, source);
+  check_json_size(text, name);
+  try {
+    return nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::ordered_json::parse_error& e) {
+    throw File_error(name + ": not valid JSON (" + e.what() + ")");
+  } catch (const nlohmann::ordered_json::out_of_range& e) {
+    throw File_error(name + ": a number is beyond the range of doubles (" + e.what() + ")");
+  }
+}
+
+}  // namespace polyblend::internal
+
+#endif
