@@ -25,20 +25,31 @@ target_compile_definitions(test_cli PRIVATE POLYBLEND_CLI="$<TARGET_FILE:polyble
 add_dependencies(test_cli polyblend_cli)
 polyblend_test(test_size_restriction test_size_restriction.cpp)
 
-# The installed package works for an outside project.
-add_test(NAME installed_package_consumer
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+# The installed package works for an outside project. Not in a sanitizer
+# build: the package does not carry the sanitizer runtime to its users.
+if(NOT POLYBLEND_SANITIZE)
+  add_test(NAME installed_package_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+endif()
 polyblend_test(test_check_simple test_check_simple.cpp)
 polyblend_test(test_wkt_svg test_wkt_svg.cpp)
 polyblend_test(test_correspondence test_correspondence.cpp)
 polyblend_test(test_repair test_repair.cpp)
 
-# Every public API item is documented and the pages have no broken references.
-if(TARGET doc)
+# Every public API item is documented and the pages have no broken references
+# (checked by the plain build; the sanitizers have nothing to say about it).
+if(TARGET doc AND NOT POLYBLEND_SANITIZE)
   add_test(NAME doc_has_no_warnings
     COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${POLYBLEND_DOXYFILE}
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DFAIL_ON_WARNINGS=ON -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
 endif()
-polyblend_test(test_robustness test_robustness.cpp)
 polyblend_test(test_hostile_input test_hostile_input.cpp)
+polyblend_test(test_robustness test_robustness.cpp)
+
+# The inputs the fuzz targets found, replayed through the targets in every build.
+file(GLOB fuzz_target_sources ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+polyblend_test(test_fuzz_regressions test_fuzz_regressions.cpp ${fuzz_target_sources})
+target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(test_fuzz_regressions PRIVATE POLYBLEND_FUZZ_REPLAY
+  POLYBLEND_FUZZ_SPEC_DIR="${PROJECT_SOURCE_DIR}/examples/specs")

@@ -9,3 +9,5 @@ sudo_if_needed apt-get install -y -qq --no-install-recommends \
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev \
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config \
   doxygen
+# clang with its sanitizer and libFuzzer runtimes, for tools/sanitizer-checks.sh.
+sudo_if_needed apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
