@@ -20,7 +20,7 @@
 #include <new>
 #include <vector>
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
 // Counts heap allocations, to check that a frame allocates nothing.
 namespace {
 std::atomic<long> allocation_count{0};
@@ -603,7 +603,7 @@ TEST(Blender, PerTriangleWeightsAgreeWithUniformWeights) {
   EXPECT_GT(max_distance(local, uniform), 1e-3 * diameter(uniform));
 }
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
 TEST(Blender, FrameAllocatesNothing) {
   const Numeric_hierarchy h = alternating_hierarchy({star(200), ellipse(200), sampled_rectangle(200)});
   Blender blender(h);

@@ -2,6 +2,20 @@
 #ifndef POLYBLEND_TEST_GEOMETRY_H
 #define POLYBLEND_TEST_GEOMETRY_H
 
+// Whether the tests may replace operator new to count allocations: not under
+// AddressSanitizer, which owns the allocator (GCC says so with
+// __SANITIZE_ADDRESS__, clang with __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define POLYBLEND_TEST_COUNTS_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POLYBLEND_TEST_COUNTS_ALLOCATIONS 0
+#endif
+#endif
+#ifndef POLYBLEND_TEST_COUNTS_ALLOCATIONS
+#define POLYBLEND_TEST_COUNTS_ALLOCATIONS 1
+#endif
+
 #include <polyblend/Point_2d.h>
 
 #include <gtest/gtest.h>

@@ -17,7 +17,7 @@
 #include <new>
 #include <vector>
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
 // Counts heap allocations, to check that a frame allocates nothing.
 namespace {
 std::atomic<long> allocation_count{0};
@@ -341,19 +341,19 @@ TEST(WeightFieldCorpus, HundredFrameMorphIsFiniteAndFramesAllocateNothing) {
   Blender blender(h);
   for (int f = 0; f < 100; ++f) {
     weights.assign(tracks, f / 99.0);
-#if !defined(__SANITIZE_ADDRESS__)
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
     const long before = allocation_count.load();
 #endif
     field.mix(weights, w);
     if (f > 0) {
-#if !defined(__SANITIZE_ADDRESS__)
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
       EXPECT_EQ(allocation_count.load(), before) << "frame " << f;
 #endif
     }
     const Polygon_2d& out = blender.blend(w);
     for (const Point_2d& p : out) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << "frame " << f;
   }
-#if !defined(__SANITIZE_ADDRESS__)
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
   const long before = allocation_count.load();
   weights.assign(tracks, 0.3);
   EXPECT_EQ(allocation_count.load(), before);
