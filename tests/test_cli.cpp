@@ -399,7 +399,7 @@ TEST_F(Cli, HostileInputGetsExitTwoAndOneLineNamingTheCulprit) {
   } cases[] = {
       {"hierarchy " + garbage + " -o " + path("h.json"), garbage + ":1: expected the vertex count"},
       {"hierarchy " + square + " " + huge_count + " -o " + path("h.json"),
-       huge_count + ":1: the file declares 1000000000 vertices, more than the 1000000"},
+       huge_count + ":1: the file declares 1000000000 vertices, more than the 100000"},
       {"verify " + json_garbage, json_garbage + ": not valid JSON"},
       {"verify " + deep_json, deep_json + ":1: nested more than 64 levels deep"},
       {"hierarchy " + path("missing.poly") + " -o " + path("h.json"), "File does not exist: " + path("missing.poly")},

@@ -51,9 +51,9 @@ TEST(Poly_reader, ReadsWhatItWrites) {
 TEST(Poly_reader, ErrorsNameTheFileTheLineAndTheExpectation) {
   EXPECT_EQ(read_error(""), "s.poly:1: expected the vertex count, found an empty file");
   EXPECT_EQ(read_error("3\n0 0\n1 0\n"), "s.poly:4: the file declares 3 vertices but ends after 2");
-  EXPECT_EQ(read_error("1000000\n0 0\n"), "s.poly:3: the file declares 1000000 vertices but ends after 1");
+  EXPECT_EQ(read_error("100000\n0 0\n"), "s.poly:3: the file declares 100000 vertices but ends after 1");
   EXPECT_EQ(read_error("1000000000\n0 0\n"),
-            "s.poly:1: the file declares 1000000000 vertices, more than the 1000000 that polyblend reads of a shape");
+            "s.poly:1: the file declares 1000000000 vertices, more than the 100000 that polyblend reads of a shape");
   EXPECT_EQ(read_error("-3\n"), "s.poly:1: expected the vertex count (a non-negative integer), found '-3'");
   EXPECT_EQ(read_error("3\n0 0\n1 x\n0 1\n"), "s.poly:3: expected a number for vertex 1, found 'x'");
   EXPECT_EQ(read_error("3\n0 0\n1 nan\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'nan'");

@@ -11,9 +11,12 @@ namespace polyblend {
 
 /// The most vertices of one shape that the readers of .poly, WKT and SVG
 /// accept. A .poly file declaring more is refused at its count, before
-/// anything is allocated. doc/reliability.md has the measured memory of
-/// large constructions.
-constexpr std::size_t max_file_vertices = 1'000'000;
+/// anything is allocated. The cap bounds the time of what is quadratic in
+/// the vertex count: the turning-function distance (`polyblend distance`,
+/// and d_max on full shapes where a resampled copy folds back).
+/// doc/reliability.md has the measured time and memory of a construction
+/// of this size.
+constexpr std::size_t max_file_vertices = 100'000;
 
 /// The largest text the readers take in whole (hierarchy JSON, blend specs,
 /// WKT, SVG files): a parsed JSON tree takes about ten times its text.
