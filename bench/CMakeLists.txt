@@ -5,3 +5,7 @@ target_compile_definitions(polyblend_bench PRIVATE POLYBLEND_BENCH_DATA_DIR="${P
 # A measurement, not a benchmark: d_max on resampled copies (doc/performance.md).
 add_executable(dmax_resampling dmax_resampling.cpp)
 target_link_libraries(dmax_resampling PRIVATE polyblend::polyblend)
+
+# A measurement: time and peak memory of a 100,000-vertex construction (doc/reliability.md).
+add_executable(construction_memory construction_memory.cpp)
+target_link_libraries(construction_memory PRIVATE polyblend::polyblend)

@@ -47,6 +47,11 @@ endif()
 polyblend_test(test_hostile_input test_hostile_input.cpp)
 polyblend_test(test_robustness test_robustness.cpp)
 
+# The long property run: built with the tests, run by hand (doc/reliability.md).
+add_executable(property_run property_run.cpp)
+target_link_libraries(property_run PRIVATE polyblend::polyblend)
+target_compile_definitions(property_run PRIVATE POLYBLEND_TEST_DATA_DIR="${POLYBLEND_TEST_DATA_DIR}")
+
 # The inputs the fuzz targets found, replayed through the targets in every build.
 file(GLOB fuzz_target_sources ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
 polyblend_test(test_fuzz_regressions test_fuzz_regressions.cpp ${fuzz_target_sources})
