@@ -1,11 +1,23 @@
 // Counts heap allocations, to check that a frame allocates nothing. It
 // replaces the global operator new: include it in one source file of a test
-// program. Not under AddressSanitizer, which brings its own allocator; tests
-// that read the count are compiled out there as well.
+// program. Not under AddressSanitizer, which owns the allocator (GCC says so
+// with __SANITIZE_ADDRESS__, clang with __has_feature); tests that read the
+// count check POLYBLEND_TEST_COUNTS_ALLOCATIONS.
 #ifndef POLYBLEND_TESTS_ALLOCATION_COUNTER_H
 #define POLYBLEND_TESTS_ALLOCATION_COUNTER_H
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__)
+#define POLYBLEND_TEST_COUNTS_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POLYBLEND_TEST_COUNTS_ALLOCATIONS 0
+#endif
+#endif
+#ifndef POLYBLEND_TEST_COUNTS_ALLOCATIONS
+#define POLYBLEND_TEST_COUNTS_ALLOCATIONS 1
+#endif
+
+#if POLYBLEND_TEST_COUNTS_ALLOCATIONS
 #include <atomic>
 #include <cstdlib>
 #include <new>

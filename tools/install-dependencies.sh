@@ -9,6 +9,8 @@ sudo_if_needed apt-get install -y -qq --no-install-recommends \
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev \
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config \
   doxygen libcpp-httplib-dev chromium
+# clang with its sanitizer and libFuzzer runtimes, for tools/sanitizer-checks.sh.
+sudo_if_needed apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
 # The browser test of `polyblend view`: Node.js and Playwright's library
 # (no browser download: it drives the Chromium above).
 if ! command -v npm >/dev/null; then

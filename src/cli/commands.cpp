@@ -14,6 +14,7 @@
 #include <polyblend/io/svg.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
+#include <polyblend/limits.h>
 #include <polyblend/verify_hierarchy.h>
 
 #include <chrono>
@@ -425,8 +426,10 @@ void add_morph(CLI::App& app, int& exit_code) {
   sub->add_option("spec", cmd->spec_path, "The spec (doc/weights.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("-o,--output", cmd->output,
                   "morph.svg (animated), frames/%04d.svg or frames/%04d.png (default: the spec's output)");
-  sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(CLI::PositiveNumber);
-  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(CLI::PositiveNumber);
+  // Every frame is kept until the output is written, so the count is capped.
+  const CLI::Range frame_count(std::size_t{1}, max_frames);
+  sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(frame_count);
+  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(frame_count);
   sub->add_flag("--repair", cmd->repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
   cmd->pictures.add_to(sub);
   cmd->construction.add_to(sub);

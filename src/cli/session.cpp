@@ -22,7 +22,9 @@ void Construction_flags::add_to(CLI::App* sub) {
   sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
   sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)");
+  // The check refuses a negative count, which the conversion would wrap around.
+  sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 Compatible_hierarchy_options Construction_flags::options() const {
