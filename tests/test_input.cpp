@@ -13,6 +13,7 @@
 
 using namespace polyblend;
 using namespace polyblend_test;
+using namespace std::string_literals;
 using Point = Epick::Point_2;
 using Hierarchy = Compatible_hierarchy_2<Epick_hierarchy_traits>;
 
@@ -59,7 +60,8 @@ TEST(Poly_reader, ErrorsNameTheFileTheLineAndTheExpectation) {
   EXPECT_EQ(read_error("3\n0 0\n1 nan\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'nan'");
   EXPECT_EQ(read_error("3\n0 0\ninf 0\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'inf'");
   EXPECT_EQ(read_error("3\n0 0\n1 0\n0 1\n7\n"), "s.poly:5: unexpected data '7' after the 3 declared vertices");
-  EXPECT_EQ(read_error(std::string("3\n0 0\x00\x01\n", 10)), "s.poly:2: binary data (a NUL byte)");
+  // The std::string literal keeps the NUL; its length is that of the text.
+  EXPECT_EQ(read_error("3\n0 0\x00\x01\n"s), "s.poly:2: binary data (a NUL byte)");
   EXPECT_EQ(read_error("99999999999999999999\n"), "s.poly:1: vertex count '99999999999999999999' is too large");
 }
 
