@@ -8,7 +8,8 @@
 //   Construction_error (or Invalid_input, when scaling rounded a shape into
 //   one that is not simple) or gives hierarchies that verify exactly; every
 //   10th set is also built and verified with exact constructions;
-// - a blend with random weights has finite points, with and without repair;
+// - a blend with random weights has finite points, with and without repair,
+//   or, for a set scaled beyond the blend's range, is refused;
 // - with repair, the report's verdict agrees with check_simple on the output.
 // Prints the counts and every violation; exit 1 when there is one.
 #include "test_support.h"
@@ -18,6 +19,7 @@
 #include <polyblend/verify_hierarchy.h>
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -28,8 +30,8 @@ using namespace polyblend_test;
 namespace {
 
 struct Tally {
-  std::size_t sets = 0, verified = 0, verified_exact = 0, refused = 0, rounded_invalid = 0, blends = 0, repaired = 0, repaired_simple = 0,
-              violations = 0;
+  std::size_t sets = 0, verified = 0, verified_exact = 0, refused = 0, rounded_invalid = 0, beyond_blend_range = 0,
+              blends = 0, repaired = 0, repaired_simple = 0, violations = 0;
 };
 
 void violation(Tally& tally, unsigned seed, std::size_t set, const std::string& what) {
@@ -53,12 +55,20 @@ std::vector<std::vector<typename K::Point_2>> scaled(const std::vector<std::vect
   return out;
 }
 
+// Sets scaled beyond the blend's range (limits.h) are refused by the numeric
+// hierarchy, which is counted, not a violation.
 void check_blends(const Compatible_hierarchy_2<>& h, CGAL::Random& random, Tally& tally, unsigned seed, std::size_t set) {
-  const Numeric_hierarchy numeric = make_numeric_hierarchy(h);
+  std::optional<Numeric_hierarchy> numeric;
+  try {
+    numeric.emplace(make_numeric_hierarchy(h));
+  } catch (const Invalid_input&) {
+    ++tally.beyond_blend_range;
+    return;
+  }
   std::vector<double> weights;
   for (std::size_t s = 0; s < h.shape_count(); ++s) weights.push_back(random.get_double(0.01, 1));
   for (const bool repair : {false, true}) {
-    Blender blender(numeric, Blender_options{repair});
+    Blender blender(*numeric, Blender_options{repair});
     const Polygon_2d& out = blender.blend(weights);
     ++tally.blends;
     if (!finite(out)) violation(tally, seed, set, repair ? "repaired blend not finite" : "blend not finite");
@@ -83,12 +93,13 @@ void check_set(CGAL::Random& random, Tally& tally, unsigned seed, std::size_t se
     const Verification_result verdict = verify_hierarchy(h);
     if (!verdict) return violation(tally, seed, set, verdict.message());
     ++tally.verified;
+    if (set % 10 == 0) {
+      const Compatible_hierarchy_2<Epeck_hierarchy_traits> exact(scaled<Epeck>(base, scale));
+      const Verification_result exact_verdict = verify_hierarchy(exact);
+      if (!exact_verdict) return violation(tally, seed, set, "epeck: " + exact_verdict.message());
+      ++tally.verified_exact;
+    }
     check_blends(h, random, tally, seed, set);
-    if (set % 10 != 0) return;
-    const Compatible_hierarchy_2<Epeck_hierarchy_traits> exact(scaled<Epeck>(base, scale));
-    const Verification_result exact_verdict = verify_hierarchy(exact);
-    if (!exact_verdict) return violation(tally, seed, set, "epeck: " + exact_verdict.message());
-    ++tally.verified_exact;
   } catch (const Construction_error&) {
     ++tally.refused;
   } catch (const Invalid_input&) {
@@ -109,9 +120,9 @@ int main(int argc, char** argv) {
   for (std::size_t set = 0; set < sets; ++set) check_set(random, tally, seed, set);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("sets %zu: verified %zu (exact kernel %zu), refused by the construction %zu, "
-              "not simple after scaling %zu; blends %zu, "
+              "not simple after scaling %zu; beyond the blend range %zu, blends %zu, "
               "repaired %zu of which simple %zu; violations %zu; %.0f s\n",
-              tally.sets, tally.verified, tally.verified_exact, tally.refused, tally.rounded_invalid, tally.blends, tally.repaired,
+              tally.sets, tally.verified, tally.verified_exact, tally.refused, tally.rounded_invalid, tally.beyond_blend_range, tally.blends, tally.repaired,
               tally.repaired_simple, tally.violations, seconds);
   return tally.violations == 0 ? 0 : 1;
 }
