@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 #include <sys/wait.h>
 
@@ -38,8 +39,10 @@ const std::string donkey = data + "/sets/paper-bird-donkey-n200/mdi-donkey.poly"
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id too: two builds' suites may run the same test at once.
     dir_ = std::filesystem::temp_directory_path() /
-           ("polyblend_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("polyblend_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(getpid()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

@@ -20,6 +20,8 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 using namespace polyblend;
@@ -64,7 +66,8 @@ std::string svg_error(const std::string& d, const Svg_path_options& options = sv
 }
 
 std::string temporary_file(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
