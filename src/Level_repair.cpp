@@ -1,5 +1,6 @@
 #include <polyblend/Blender.h>
 #include <polyblend/internal/Level_repair.h>
+#include <polyblend/internal/Simplicity_sweep.h>
 #include <polyblend/internal/exact_segments.h>
 
 #include <boost/geometry.hpp>
@@ -27,6 +28,9 @@ constexpr Vertex_id none = static_cast<Vertex_id>(-1);
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 // Bisection steps of a pull-back: the blend factor to 2^-24.
 constexpr int bisection_steps = 24;
+// The last resort's search: a grid of 1/64 steps, then bisection to 2^-22.
+constexpr int pull_grid = 64;
+constexpr int pull_bisection_steps = 16;
 
 // What the reconstruction of one level changes.
 struct Level_plan {
@@ -41,6 +45,7 @@ struct Level_repair::Engine {
   const Numeric_hierarchy& h;
   std::vector<Level_plan> plans;  // by level
   double* state = nullptr;
+  std::size_t heaviest = 0;  // the shape of the last resort
   // The level polygon: a ring over vertex ids, its edges in an R-tree.
   std::vector<Vertex_id> next, prev;
   std::vector<Box> box;  // of the edge that starts at each id
@@ -396,8 +401,13 @@ struct Level_repair::Engine {
   // Drops the inserted vertex x if the polygon stays simple without it and
   // the edge it leaves crosses no guarded shadow.
   bool drop(Vertex_id x) {
+    if (size <= 3 || shadow_meets(x) || segment_meets_shadow(prev[x], next[x], x, nullptr)) return false;
+    unlink(x);
+    return true;
+  }
+
+  void unlink(Vertex_id x) {
     const Vertex_id a = prev[x], b = next[x];
-    if (size <= 3 || shadow_meets(x) || segment_meets_shadow(a, b, x, nullptr)) return false;
     unindex_edge(a), unindex_edge(x);
     link(a, b);
     next[x] = prev[x] = none;
@@ -406,7 +416,6 @@ struct Level_repair::Engine {
     --size;
     refresh_shadow(a), refresh_shadow(b);
     touched.insert(touched.end(), {a, b});
-    return true;
   }
 
   bool drop_deferred(Vertex_id x) {
@@ -422,6 +431,157 @@ struct Level_repair::Engine {
       deferred.erase(std::remove_if(deferred.begin(), deferred.end(), [&](Vertex_id x) { return drop(x); }),
                      deferred.end());
     }
+  }
+
+  // ----- the last resort ---------------------------------------------------------
+
+  // Drops the deferred vertices all the same; returns the vertices of the
+  // edges their drops left that meet another edge, and of those edges.
+  std::vector<Vertex_id> force_deferred_drops() {
+    std::vector<Vertex_id> shortcut_starts, out;
+    for (Vertex_id x : deferred) shortcut_starts.push_back(prev[x]), unlink(x);
+    deferred.clear();
+    for (Vertex_id a : shortcut_starts) {
+      meeting.clear();
+      if (!alive(a) || !edge_meets(a, &meeting)) continue;
+      out.push_back(a), out.push_back(next[a]);
+      for (Vertex_id c : meeting) out.push_back(c), out.push_back(next[c]);
+    }
+    return out;
+  }
+
+  // When the forced drops break the polygon, a part of it around the edges
+  // that meet is pulled toward the same vertices of the heaviest shape,
+  // fitted to them by the least-squares similarity: the vertices within
+  // `reach` steps along the ring of those edges, the reach doubling until
+  // the polygon with that part at the fitted shape is simple. With the
+  // whole polygon it is: the construction made every level polygon of every
+  // shape simple. Then the part moves from the fitted shape toward its
+  // blended place as far as the polygon stays simple.
+  void pull_toward_heaviest_shape(const std::vector<Vertex_id>& crossing, Repair_report& report) {
+    std::vector<Vertex_id> ring;
+    for (Vertex_id v = first_alive(), w = v; ring.empty() || w != v; w = next[w]) ring.push_back(w);
+    const std::size_t n = ring.size();
+    std::vector<Point_2d> current(n), shape(n);
+    for (std::size_t k = 0; k < n; ++k) current[k] = at(ring[k]), shape[k] = h.points(heaviest)[ring[k]];
+    if (!std::all_of(current.begin(), current.end(), [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
+      return;
+    Simplicity_sweep sweep;
+    if (sweep.is_simple(current.data(), n)) return;
+    std::vector<char> crosses(next.size(), 0);
+    for (Vertex_id v : crossing) crosses[v] = 1;
+    std::vector<std::size_t> seeds;
+    for (std::size_t k = 0; k < n; ++k)
+      if (crosses[ring[k]]) seeds.push_back(k);
+    for (std::size_t reach = 1;; reach *= 2) {
+      const bool whole = seeds.empty() || 2 * reach + 1 >= n;
+      const std::vector<std::size_t> part = whole ? all_indices(n) : ring_neighbourhood(seeds, reach, n);
+      std::vector<Point_2d> start = current;
+      fit_part(shape, part, start);
+      if (whole && !sweep.is_simple(start.data(), n))
+        for (std::size_t k : part) start[k] = shape[k];  // rounding broke the fitted copy
+      if (!sweep.is_simple(start.data(), n)) {
+        if (whole) return;
+        continue;
+      }
+      const double f = largest_simple_factor(start, current, part, sweep);
+      for (std::size_t k : part) set(ring[k], between(start[k], current[k], f));
+      report.pull_toward_heaviest_shape = 1 - f;
+      report.vertices_pulled_toward_heaviest_shape = part.size();
+      return;
+    }
+  }
+
+  static std::vector<std::size_t> all_indices(std::size_t n) {
+    std::vector<std::size_t> out(n);
+    for (std::size_t k = 0; k < n; ++k) out[k] = k;
+    return out;
+  }
+
+  // The indices within `reach` < n / 2 steps of a seed on a ring of n, in order.
+  static std::vector<std::size_t> ring_neighbourhood(const std::vector<std::size_t>& seeds, std::size_t reach,
+                                                     std::size_t n) {
+    std::vector<char> in(n, 0);
+    for (std::size_t seed : seeds)
+      for (std::size_t d = 0; d <= reach; ++d) in[(seed + d) % n] = in[(seed + n - d) % n] = 1;
+    std::vector<std::size_t> out;
+    for (std::size_t k = 0; k < n; ++k)
+      if (in[k]) out.push_back(k);
+    return out;
+  }
+
+  static Point_2d between(const Point_2d& a, const Point_2d& b, double f) {
+    return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+  }
+
+  // Puts the points of `part` in `points` at the shape's, fitted to them.
+  static void fit_part(const std::vector<Point_2d>& shape, const std::vector<std::size_t>& part,
+                       std::vector<Point_2d>& points) {
+    std::vector<Point_2d> from, to;
+    for (std::size_t k : part) from.push_back(shape[k]), to.push_back(points[k]);
+    const std::vector<Point_2d> fitted = fit_similarity(from, to);
+    for (std::size_t i = 0; i < part.size(); ++i) points[part[i]] = fitted[i];
+  }
+
+  // The largest f in [0, 1] found at which the polygon with `part` at
+  // (1 - f) start + f target is simple; it is at f = 0. Simplicity need not
+  // hold on all of [0, f] when it holds at f: the largest simple f on a grid
+  // from 1 down, then bisection above it.
+  static double largest_simple_factor(const std::vector<Point_2d>& start, const std::vector<Point_2d>& target,
+                                      const std::vector<std::size_t>& part, Simplicity_sweep& sweep) {
+    std::vector<Point_2d> mix = start;
+    const auto simple_at = [&](double f) {
+      for (std::size_t k : part) mix[k] = between(start[k], target[k], f);
+      return sweep.is_simple(mix.data(), mix.size());
+    };
+    double simple = 0, broken = 1;
+    for (int k = 1; k < pull_grid; ++k) {
+      const double f = 1 - static_cast<double>(k) / pull_grid;
+      if (simple_at(f)) {
+        simple = f;
+        break;
+      }
+      broken = f;
+    }
+    for (int step = 0; step < pull_bisection_steps; ++step) {
+      const double f = 0.5 * (simple + broken);
+      (simple_at(f) ? simple : broken) = f;
+    }
+    return simple;
+  }
+
+  Vertex_id first_alive() const {
+    Vertex_id v = 0;
+    while (!alive(v)) ++v;
+    return v;
+  }
+
+  // The points `from` moved by the similarity (rotation, uniform scale,
+  // translation, and a reflection if that fits better) that takes them
+  // closest to `to` in the least-squares sense.
+  static std::vector<Point_2d> fit_similarity(const std::vector<Point_2d>& from, const std::vector<Point_2d>& to) {
+    const Point_2d cf = centroid(from), ct = centroid(to);
+    double dot = 0, cross = 0, dot_mirrored = 0, cross_mirrored = 0, norm = 0;
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      const double fx = from[k].x - cf.x, fy = from[k].y - cf.y, tx = to[k].x - ct.x, ty = to[k].y - ct.y;
+      dot += fx * tx + fy * ty, cross += fx * ty - fy * tx, norm += fx * fx + fy * fy;
+      dot_mirrored += fx * tx - fy * ty, cross_mirrored += fx * ty + fy * tx;
+    }
+    const bool mirror = dot_mirrored * dot_mirrored + cross_mirrored * cross_mirrored > dot * dot + cross * cross;
+    const double a = (mirror ? dot_mirrored : dot) / norm, b = (mirror ? cross_mirrored : cross) / norm;
+    std::vector<Point_2d> out(from.size());
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      const double fx = from[k].x - cf.x, fy = (from[k].y - cf.y) * (mirror ? -1 : 1);
+      out[k] = {ct.x + a * fx - b * fy, ct.y + b * fx + a * fy};
+    }
+    return out;
+  }
+
+  static Point_2d centroid(const std::vector<Point_2d>& points) {
+    Point_2d sum{0, 0};
+    for (const Point_2d& p : points) sum.x += p.x, sum.y += p.y;
+    const double n = static_cast<double>(points.size());
+    return {sum.x / n, sum.y / n};
   }
 
   // ----- the root ----------------------------------------------------------------
@@ -445,6 +605,7 @@ Level_repair::~Level_repair() = default;
 void Level_repair::start(double* state, std::size_t heaviest, Repair_report& report) {
   Engine& e = *engine_;
   e.state = state;
+  e.heaviest = heaviest;
   e.edges.clear();
   e.shadows.clear();
   std::fill(e.guarded.begin(), e.guarded.end(), 0);
@@ -482,7 +643,9 @@ void Level_repair::finish(double* state, Repair_report& report) {
   Engine& e = *engine_;
   e.state = state;
   e.retry_deferred();
-  report.drops_left = e.deferred.size();
+  if (e.deferred.empty()) return;
+  report.drops_forced = e.deferred.size();
+  e.pull_toward_heaviest_shape(e.force_deferred_drops(), report);
 }
 
 }  // namespace internal

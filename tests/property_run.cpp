@@ -10,7 +10,8 @@
 //   10th set is also built and verified with exact constructions;
 // - a blend with random weights has finite points, with and without repair,
 //   or, for a set scaled beyond the blend's range, is refused;
-// - with repair, the report's verdict agrees with check_simple on the output.
+// - with repair, the output is simple, and the report's verdict agrees with
+//   check_simple on it.
 // Prints the counts and every violation; exit 1 when there is one.
 #include "test_support.h"
 
@@ -77,6 +78,7 @@ void check_blends(const Compatible_hierarchy_2<>& h, CGAL::Random& random, Tally
     tally.repaired += report.repaired;
     tally.repaired_simple += report.repaired && report.simple;
     if (report.simple != check_simple(out).simple) violation(tally, seed, set, "repair report disagrees with check_simple");
+    if (!report.simple) violation(tally, seed, set, "repaired blend not simple");
   }
 }
 

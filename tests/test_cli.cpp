@@ -309,6 +309,16 @@ TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
   EXPECT_TRUE(contains(linear.output, "hierarchical blends only")) << linear.output;
 }
 
+TEST_F(Cli, RepairSaysWhenItTookTheLastResort) {
+  const std::string set = data + "/repair/forced-drop/";
+  const Outcome r = run("blend " + set + "a.poly " + set + "b.poly -w 0.79048283710144462,0.11343992014881224 --repair -o " +
+                        path("forced.poly"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "could not be dropped at their levels;")) << r.output;
+  EXPECT_TRUE(contains(r.output, "% toward the heaviest shape")) << r.output;
+  EXPECT_EQ(run("check " + path("forced.poly")).code, 0);
+}
+
 TEST_F(Cli, ResampleWritesCorrespondingSimpleOutlinesOfNVertices) {
   const std::string wkt = write("box.wkt", "POLYGON ((0 0, 40 0, 40 10, 25 10, 20 30, 15 10, 0 10, 0 0))");
   const std::string svg = write("blob.svg", "<svg><path d=\"M0 0 C 10 -5 20 5 30 0 L 30 30 Q 15 40 0 30 Z\"/></svg>");

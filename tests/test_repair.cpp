@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -42,7 +44,8 @@ std::vector<double> morph_weights(std::size_t n, std::size_t k, std::size_t coun
 std::string describe(const Repair_report& r) {
   return "repair: " + std::to_string(r.base_vertices_pulled) + " base, " + std::to_string(r.detail_vertices_pulled) +
          " detail vertices pulled, " + std::to_string(r.drops_deferred) + " drops deferred, " +
-         std::to_string(r.deferred_drops_taken_over) + " taken over, " + std::to_string(r.drops_left) + " left" +
+         std::to_string(r.deferred_drops_taken_over) + " taken over, " + std::to_string(r.drops_forced) +
+         " forced, pulled " + std::to_string(r.pull_toward_heaviest_shape) + " toward the heaviest shape" +
          (r.root_degenerate ? ", flat root" : "");
 }
 
@@ -64,6 +67,7 @@ TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
     const Simplicity_report report = check_simple(repaired.blend(w));
     EXPECT_TRUE(report.simple) << "frame " << k << ": " << report.reason << "; " << describe(repaired.repair_report());
     EXPECT_TRUE(repaired.repair_report().simple) << "frame " << k;
+    EXPECT_EQ(repaired.repair_report().drops_forced, 0u) << "frame " << k << " needed the last resort";
     EXPECT_EQ(repaired.repair_report().repaired, !was_simple) << "frame " << k;
     needed_repair += repaired.repair_report().repaired;
   }
@@ -112,11 +116,31 @@ TEST(Repair, SelfIntersectingBlendBecomesSimple) {
 }
 
 // Hundreds of random sets of 2 and 3 CGAL random polygons, each blended at
-// several weights, with the size restriction off: every repaired blend is
-// simple. With it on, the refinement's inserted vertices cannot always be
-// dropped (doc/blending.md): the share is measured, and the report says so
-// whenever the output is not simple.
-void blend_random_sets(bool size_restriction, int& blends, int& repaired, int& simple) {
+// several weights, with and without the size restriction: every repaired
+// blend is simple. With it, some inserted vertices cannot be dropped at any
+// level; the output is then pulled toward the heaviest shape, and the share
+// of blends that needed it and how far are measured.
+struct Random_blends {
+  int blends = 0, repaired = 0, forced = 0;
+  double worst_pull = 0, pull_sum = 0, pulled_share_sum = 0;
+  // Distances of repaired outputs from the unrepaired blend, in RMS radii.
+  double forced_distance_sum = 0, other_distance_sum = 0;
+};
+
+// The RMS distance between the points of a and b over the RMS radius of a.
+double relative_distance(const Polygon_2d& a, const Polygon_2d& b) {
+  Point_2d c{0, 0};
+  for (const Point_2d& p : a) c.x += p.x / static_cast<double>(a.size()), c.y += p.y / static_cast<double>(a.size());
+  double radius = 0, distance = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    radius += (a[i].x - c.x) * (a[i].x - c.x) + (a[i].y - c.y) * (a[i].y - c.y);
+    distance += (a[i].x - b[i].x) * (a[i].x - b[i].x) + (a[i].y - b[i].y) * (a[i].y - b[i].y);
+  }
+  return std::sqrt(distance / radius);
+}
+
+Random_blends blend_random_sets(bool size_restriction) {
+  Random_blends totals;
   CGAL::Random random(20261214);
   Compatible_hierarchy_options options;
   options.size_restriction = size_restriction;
@@ -124,34 +148,71 @@ void blend_random_sets(bool size_restriction, int& blends, int& repaired, int& s
     const std::size_t shapes = 2 + trial % 2, n = 8 + random.get_int(0, 40);
     const Numeric_hierarchy h =
         make_numeric_hierarchy(Hierarchy(polyblend_test::random_set<Epick>(shapes, n, random), options));
-    Blender blender(h, Blender_options{true});
+    Blender blender(h, Blender_options{true}), plain(h);
     for (int mix = 0; mix < 4; ++mix) {
       std::vector<double> w;
       for (std::size_t s = 0; s < shapes; ++s) w.push_back(random.get_double(0.05, 1.0));
       const Polygon_2d& out = blender.blend(w, mix % 2 == 1);
       const Simplicity_report report = check_simple(out);
-      ++blends;
-      repaired += blender.repair_report().repaired;
-      simple += report.simple;
-      ASSERT_EQ(blender.repair_report().simple, report.simple) << "trial " << trial << ", mix " << mix;
-      if (!size_restriction)
-        ASSERT_TRUE(report.simple) << "trial " << trial << ", mix " << mix << ": " << report.reason << "; "
-                                   << describe(blender.repair_report());
-      else if (!report.simple)
-        ASSERT_GT(blender.repair_report().drops_left, 0u) << "trial " << trial << ", mix " << mix;
+      const Repair_report& r = blender.repair_report();
+      EXPECT_TRUE(report.simple) << "trial " << trial << ", mix " << mix << ": " << report.reason << "; "
+                                 << describe(r);
+      EXPECT_TRUE(r.simple) << "trial " << trial << ", mix " << mix;
+      if (r.pull_toward_heaviest_shape > 0) EXPECT_GT(r.drops_forced, 0u) << "trial " << trial;
+      ++totals.blends;
+      totals.repaired += r.repaired;
+      totals.forced += r.drops_forced > 0;
+      totals.worst_pull = std::max(totals.worst_pull, r.pull_toward_heaviest_shape);
+      totals.pull_sum += r.pull_toward_heaviest_shape;
+      totals.pulled_share_sum += static_cast<double>(r.vertices_pulled_toward_heaviest_shape) / static_cast<double>(out.size());
+      if (r.pull_toward_heaviest_shape > 0) EXPECT_GT(r.vertices_pulled_toward_heaviest_shape, 0u);
+      if (r.repaired)
+        (r.drops_forced ? totals.forced_distance_sum : totals.other_distance_sum) +=
+            relative_distance(plain.blend(w, mix % 2 == 1), out);
     }
   }
+  return totals;
 }
 
 TEST(Repair, RandomSetsBlendToSimplePolygons) {
   for (bool size_restriction : {false, true}) {
-    int blends = 0, repaired = 0, simple = 0;
-    blend_random_sets(size_restriction, blends, repaired, simple);
-    std::printf("[ info     ] size restriction %s: %d random blends, %d needed repair, %d simple after it\n",
-                size_restriction ? "on" : "off", blends, repaired, simple);
-    EXPECT_GT(repaired, 0);
-    if (!size_restriction) EXPECT_EQ(simple, blends);
+    const Random_blends b = blend_random_sets(size_restriction);
+    std::printf("[ info     ] size restriction %s: %d random blends, %d needed repair, %d forced drops; "
+                "pull toward the heaviest shape: mean %.3g over those, worst %.3g, of %.0f%% of the vertices on "
+                "average; distance from the unrepaired "
+                "blend (RMS radii): mean %.3g with forced drops, %.3g without\n",
+                size_restriction ? "on" : "off", b.blends, b.repaired, b.forced,
+                b.forced ? b.pull_sum / b.forced : 0.0, b.worst_pull, b.forced ? 100 * b.pulled_share_sum / b.forced : 0.0,
+                b.forced ? b.forced_distance_sum / b.forced : 0.0,
+                b.repaired > b.forced ? b.other_distance_sum / (b.repaired - b.forced) : 0.0);
+    EXPECT_GT(b.repaired, 0);
+    // Without inserted vertices the last resort is never needed; with them
+    // it is, and this test covers it.
+    if (size_restriction)
+      EXPECT_GT(b.forced, 0);
+    else
+      EXPECT_EQ(b.forced, 0);
   }
+}
+
+// A pair of random polygons whose hierarchy has a refinement vertex that no
+// level of this blend can drop (tests/data/repair): the last resort pulls
+// the output toward the heaviest shape, part of the way, and it is simple.
+TEST(Repair, UndroppableRefinementVertexPullsTowardTheHeaviestShape) {
+  const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
+  const Numeric_hierarchy h = make_numeric_hierarchy(Hierarchy({polyblend_test::to_kernel<Epick>(read_poly(dir + "a.poly")),
+                                                                polyblend_test::to_kernel<Epick>(read_poly(dir + "b.poly"))}));
+  const std::vector<double> w = {0.79048283710144462, 0.11343992014881224};
+  Blender plain(h), repaired(h, Blender_options{true});
+  ASSERT_FALSE(check_simple(plain.blend(w)).simple);
+  const Polygon_2d out = repaired.blend(w);
+  const Repair_report& r = repaired.repair_report();
+  EXPECT_GT(r.drops_forced, 0u);
+  EXPECT_GT(r.pull_toward_heaviest_shape, 0);
+  EXPECT_LT(r.pull_toward_heaviest_shape, 1);
+  EXPECT_TRUE(r.simple);
+  EXPECT_TRUE(check_simple(out).simple) << check_simple(out).reason;
+  EXPECT_TRUE(same_bits(repaired.blend(w), out)) << "the same frame twice";
 }
 
 // A shape and its mirror image, corresponded vertex to vertex: halfway every

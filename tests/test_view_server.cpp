@@ -113,6 +113,28 @@ TEST(View_server, RepairIsTheLibrarysRepairedBlend) {
   expect_same_polygon(points_of(plain["points"]), polyblend::blend(h, weights));
 }
 
+// The answer says how far the repair's last resort pulled the blend.
+TEST(View_server, RepairAnswerSaysHowFarTheLastResortPulled) {
+  const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
+  const std::vector<std::string> files = {dir + "a.poly", dir + "b.poly"};
+  Spec_session session(polyblend::cli::uniform_spec(files, 25), polyblend::cli::read_shapes(files), {});
+  Running_server server(session);
+  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
+  const polyblend::Numeric_hierarchy h =
+      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+  const std::vector<double> weights{0.79048283710144462, 0.11343992014881224};
+  polyblend::Blender blender(h, polyblend::Blender_options{true});
+  expect_same_polygon(points_of(post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}})["points"]),
+                      blender.blend(weights));
+  const json answer = post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}});
+  ASSERT_GT(blender.repair_report().pull_toward_heaviest_shape, 0);
+  EXPECT_EQ(answer["repair"]["pulled_toward_heaviest_shape"].get<double>(),
+            blender.repair_report().pull_toward_heaviest_shape);
+  EXPECT_EQ(answer["repair"]["vertices_pulled"].get<std::size_t>(),
+            blender.repair_report().vertices_pulled_toward_heaviest_shape);
+  EXPECT_TRUE(answer["repair"]["simple"].get<bool>());
+}
+
 TEST_F(View_server_set, PolyDownloadIsWritePolyOfTheBlend) {
   const json settings = {{"weights", {{0.25, 0.75}}}};
   const auto res = server.client().Post("/api/poly", settings.dump(), "application/json");

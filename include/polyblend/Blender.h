@@ -82,7 +82,12 @@ struct Repair_report {
   std::size_t detail_vertices_pulled = 0;  ///< detail vertices pulled toward their base edge
   std::size_t drops_deferred = 0;  ///< inserted vertices kept below their level: dropping them would cross an edge
   std::size_t deferred_drops_taken_over = 0;  ///< of those, replaced by a detail vertex of a finer level
-  std::size_t drops_left = 0;  ///< inserted vertices that could not be dropped at all: the output is not simple
+  std::size_t drops_forced = 0;  ///< inserted vertices no level could drop, dropped at the end all the same
+  /// How far the output was pulled toward the heaviest shape, fitted by a
+  /// similarity, to keep it simple after forced drops: 0 not at all, 1 all the way.
+  double pull_toward_heaviest_shape = 0;
+  /// How many vertices around the edges the forced drops broke were pulled so.
+  std::size_t vertices_pulled_toward_heaviest_shape = 0;
 };
 
 /// Blends the shapes of a Numeric_hierarchy, which must outlive the Blender.

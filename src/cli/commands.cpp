@@ -224,14 +224,21 @@ void write_weights_svg(const std::string& path, Spec_session& session, double t)
   canvas.save(path);
 }
 
-// Says on standard error what the repair of `what` could not do; false when
-// the output is not simple.
+// Says on standard error what the repair of `what` had to do beyond pulling
+// vertices back; false when the output is not simple.
 bool report_repair(const Repair_report& r, const std::string& what) {
   if (r.root_degenerate)
     std::cerr << "polyblend: note: " << what << ": the blended root triangle was flat; it took the heaviest shape's\n";
+  if (r.pull_toward_heaviest_shape > 0) {
+    char percent[16];
+    std::snprintf(percent, sizeof percent, "%.1f%%", 100 * r.pull_toward_heaviest_shape);
+    std::cerr << "polyblend: note: " << what << ": " << r.drops_forced
+              << " refinement vertices could not be dropped at their levels; " << r.vertices_pulled_toward_heaviest_shape
+              << " vertices of the output were pulled " << percent << " toward the heaviest shape\n";
+  }
   if (r.simple) return true;
-  std::cerr << "polyblend: warning: " << what << " is not simple after repair: " << r.drops_left
-            << " refinement vertices could not be dropped (doc/blending.md)\n";
+  std::cerr << "polyblend: warning: " << what
+            << " is not simple after repair: the heaviest shape is not simple in doubles either (doc/blending.md)\n";
   return false;
 }
 

@@ -174,7 +174,9 @@ std::string blend_text(Spec_session& session, const Frame_request& r) {
   if (r.repair && !r.linear) {
     const Repair_report& report = session.repair_report();
     out += std::string(",\"repair\":{\"repaired\":") + (report.repaired ? "true" : "false") +
-           ",\"simple\":" + (report.simple ? "true" : "false") + '}';
+           ",\"simple\":" + (report.simple ? "true" : "false") +
+           ",\"pulled_toward_heaviest_shape\":" + json(report.pull_toward_heaviest_shape).dump() +
+           ",\"vertices_pulled\":" + std::to_string(report.vertices_pulled_toward_heaviest_shape) + '}';
   }
   if (r.compare) {
     out += ",\"linear\":";

@@ -37,8 +37,9 @@ class Level_repair {
   void begin_level(int level, const double* state);
   /// After they are placed: the level below is made simple.
   void end_level(int level, double* state, Repair_report& report);
-  /// After the last level: the inserted vertices still left are dropped
-  /// where that keeps the polygon simple.
+  /// After the last level: the inserted vertices still left are dropped;
+  /// if some of them could not go without crossing an edge, the polygon is
+  /// pulled toward the heaviest shape until it is simple.
   void finish(double* state, Repair_report& report);
 
  private:
