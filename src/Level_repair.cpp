@@ -36,6 +36,7 @@ constexpr int pull_bisection_steps = 16;
 struct Level_plan {
   std::vector<Vertex_id> bases;                  // the base vertices, each once
   std::vector<std::array<Vertex_id, 3>> details;  // detail vertex, base start, base end
+  std::vector<std::array<std::size_t, 2>> detail_bases;  // per detail: its base vertices' indices in `bases`
   std::vector<Vertex_id> drops;                  // inserted vertices, latest insertion first
 };
 
@@ -81,13 +82,15 @@ struct Level_repair::Engine {
         mover_of(next.size(), npos) {
     const auto& triangles = h.topology().triangles();
     std::vector<int> listed_at(next.size(), -1);  // the level whose bases list a vertex
+    std::vector<std::size_t> listed_as(next.size());  // and its index there
     for (std::size_t t : h.reconstruction_order()) {
       const Hierarchy_triangle& tri = triangles[t];
       if (t == h.topology().root()) continue;
       Level_plan& plan = plans[tri.level];
       plan.details.push_back({tri.detail, tri.base[0], tri.base[1]});
       for (Vertex_id b : tri.base)
-        if (listed_at[b] != tri.level) listed_at[b] = tri.level, plan.bases.push_back(b);
+        if (listed_at[b] != tri.level) listed_at[b] = tri.level, listed_as[b] = plan.bases.size(), plan.bases.push_back(b);
+      plan.detail_bases.push_back({listed_as[tri.base[0]], listed_as[tri.base[1]]});
     }
     const auto& events = h.topology().events();
     for (auto e = events.rbegin(); e != events.rend(); ++e)
@@ -339,8 +342,8 @@ struct Level_repair::Engine {
         add_mover(plan.bases[k], before[k], placed_bases[k]);
     const std::size_t base_movers = movers.size();
     for (std::size_t k = 0; k < plan.details.size(); ++k) {
-      const auto& [v, u, w] = plan.details[k];
-      if (!taken_over[k]) add_mover(v, at(v), midpoint(placed_of(u, plan, placed_bases), placed_of(w, plan, placed_bases)));
+      const auto& [u, w] = plan.detail_bases[k];
+      if (!taken_over[k]) add_mover(plan.details[k][0], at(plan.details[k][0]), midpoint(placed_bases[u], placed_bases[w]));
     }
     for (std::size_t k = 0; k < movers.size(); ++k) move(movers[k], target[k]);
     for (std::size_t k : pull_back()) (k < base_movers ? report.base_vertices_pulled : report.detail_vertices_pulled)++;
@@ -353,13 +356,6 @@ struct Level_repair::Engine {
   }
 
   static Point_2d midpoint(const Point_2d& a, const Point_2d& b) { return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; }
-
-  // Where the placements put vertex v: its placed mean if it is a base
-  // vertex of the level, else where it is.
-  Point_2d placed_of(Vertex_id v, const Level_plan& plan, const std::vector<Point_2d>& placed_bases) const {
-    const auto k = std::find(plan.bases.begin(), plan.bases.end(), v);
-    return k == plan.bases.end() ? at(v) : placed_bases[k - plan.bases.begin()];
-  }
 
   void clear_movers() { movers.clear(), fallback.clear(), target.clear(); }
   // A vertex already dropped at this level just takes its target.

@@ -683,4 +683,26 @@ TEST(LinearBlend, IsTheWeightedAverageOfTheInputVertices) {
   EXPECT_EQ(linear_blend(h, unit_weights(3, 2)), input_points(h, 2));
 }
 
+// A morph through the shapes starts on the first, ends on the last, passes
+// through each at its share of the frames, and moves linearly in between.
+TEST(MorphThroughShapes, VisitsEachShapeInOrder) {
+  EXPECT_EQ(morph_through_shapes(3, 0, 101), (std::vector<double>{1, 0, 0}));
+  EXPECT_EQ(morph_through_shapes(3, 50, 101), (std::vector<double>{0, 1, 0}));
+  EXPECT_EQ(morph_through_shapes(3, 100, 101), (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(morph_through_shapes(3, 25, 101), (std::vector<double>{0.5, 0.5, 0}));
+  EXPECT_EQ(morph_through_shapes(1, 7, 10), (std::vector<double>{1}));
+  for (std::size_t k = 0; k < 101; ++k) {
+    const std::vector<double> w = morph_through_shapes(4, k, 101);
+    double sum = 0;
+    for (double x : w) {
+      EXPECT_GE(x, 0);
+      sum += x;
+    }
+    EXPECT_NEAR(sum, 1, 1e-15) << "frame " << k;
+  }
+  EXPECT_THROW(morph_through_shapes(0, 0, 10), Invalid_input);
+  EXPECT_THROW(morph_through_shapes(2, 0, 1), Invalid_input);
+  EXPECT_THROW(morph_through_shapes(2, 10, 10), Invalid_input);
+}
+
 }  // namespace

@@ -30,17 +30,6 @@ const Numeric_hierarchy& corpus_hierarchy(const std::string& set) {
   return *h;
 }
 
-// Frame k of `count` of a morph through the shapes in order: weights move
-// linearly from each shape to the next.
-std::vector<double> morph_weights(std::size_t n, std::size_t k, std::size_t count) {
-  std::vector<double> w(n, 0.0);
-  const double along = static_cast<double>(k) * static_cast<double>(n - 1) / static_cast<double>(count - 1);
-  const std::size_t from = std::min(static_cast<std::size_t>(along), n - 2);
-  w[from] = 1 - (along - static_cast<double>(from));
-  w[from + 1] = along - static_cast<double>(from);
-  return w;
-}
-
 std::string describe(const Repair_report& r) {
   return "repair: " + std::to_string(r.base_vertices_pulled) + " base, " + std::to_string(r.detail_vertices_pulled) +
          " detail vertices pulled, " + std::to_string(r.drops_deferred) + " drops deferred, " +
@@ -61,7 +50,7 @@ TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
   Blender plain(h), repaired(h, Blender_options{true});
   int plain_simple = 0, needed_repair = 0;
   for (std::size_t k = 0; k < 101; ++k) {
-    const std::vector<double> w = morph_weights(h.shape_count(), k, 101);
+    const std::vector<double> w = morph_through_shapes(h.shape_count(), k, 101);
     const bool was_simple = check_simple(plain.blend(w)).simple;
     plain_simple += was_simple;
     const Simplicity_report report = check_simple(repaired.blend(w));
@@ -80,7 +69,7 @@ TEST_P(Repair_corpus, SimpleFramesAreLeftUnchanged) {
   const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
   Blender plain(h), repaired(h, Blender_options{true});
   for (std::size_t k = 0; k < 101; k += 10) {
-    const std::vector<double> w = morph_weights(h.shape_count(), k, 101);
+    const std::vector<double> w = morph_through_shapes(h.shape_count(), k, 101);
     const Polygon_2d before = plain.blend(w);
     if (!check_simple(before).simple) continue;
     EXPECT_TRUE(same_bits(repaired.blend(w), before)) << "frame " << k;

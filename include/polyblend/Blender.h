@@ -235,6 +235,12 @@ Polygon_2d linear_blend(const Numeric_hierarchy& h, const std::vector<double>& w
 /// capacity.
 void linear_blend(const Numeric_hierarchy& h, const std::vector<double>& weights, Polygon_2d& out);
 
+/// The shape weights of frame `frame` of `frames` (>= 2) of a morph through
+/// `shapes` (>= 1) shapes in order: frame 0 is the first shape, the last
+/// frame the last one, and in between the weights move linearly from each
+/// shape to the next, two shapes at a time.
+std::vector<double> morph_through_shapes(std::size_t shapes, std::size_t frame, std::size_t frames);
+
 }  // namespace polyblend
 
 #endif

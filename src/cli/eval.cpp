@@ -25,17 +25,6 @@ double signed_area(const Polygon_2d& p) {
   return 0.5 * twice;
 }
 
-// Frame k of `count` of the morph from each shape to the next, in order.
-std::vector<double> morph_weights(std::size_t n, std::size_t k, std::size_t count) {
-  std::vector<double> w(n, 0.0);
-  if (n == 1) return {1.0};
-  const double along = static_cast<double>(k) * static_cast<double>(n - 1) / static_cast<double>(count - 1);
-  const std::size_t from = std::min(static_cast<std::size_t>(along), n - 2);
-  w[from] = 1 - (along - static_cast<double>(from));
-  w[from + 1] = along - static_cast<double>(from);
-  return w;
-}
-
 struct Quality {
   std::size_t frames = 0, simple = 0;
   double drift_sum = 0, worst_drift = 0;
@@ -75,7 +64,7 @@ struct Eval_command {
     Blender plain(h), repaired(h, Blender_options{true});
     Quality linear, hierarchical, with_repair;
     for (std::size_t k = 0; k < frames; ++k) {
-      const std::vector<double> w = morph_weights(shapes.size(), k, frames);
+      const std::vector<double> w = morph_through_shapes(shapes.size(), k, frames);
       linear.add(linear_blend(h, w), w, areas);
       hierarchical.add(plain.blend(w), w, areas);
       with_repair.add(repaired.blend(w), w, areas);
