@@ -28,6 +28,9 @@ constexpr Vertex_id none = static_cast<Vertex_id>(-1);
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 // Bisection steps of a pull-back: the blend factor to 2^-24.
 constexpr int bisection_steps = 24;
+// A detail vertex sliding to free a drop: from the midpoint of its base
+// edge to 1/4, 1/8, ... of it.
+constexpr int slide_steps = 30;
 // The last resort's search: a grid of 1/64 steps, then bisection to 2^-22.
 constexpr int pull_grid = 64;
 constexpr int pull_bisection_steps = 16;
@@ -53,6 +56,10 @@ struct Level_repair::Engine {
   bgi::rtree<Indexed_edge, bgi::quadratic<16>> edges;
   std::size_t size = 0;
   std::vector<Vertex_id> deferred;  // inserted vertices whose drop would have broken the polygon
+  // The detail vertices of the level still at their fallback, and the base
+  // edge each was put on (its two ends' positions then).
+  std::vector<char> fresh;
+  std::vector<std::array<Point_2d, 2>> fresh_base;
   // The shadow of an alive inserted vertex x: the segment between its
   // neighbours, the edge its drop would make. A shadow clear of the other
   // edges is guarded: the pull-backs keep it clear, so that x stays
@@ -77,6 +84,8 @@ struct Level_repair::Engine {
         next(hierarchy.topology().vertex_count(), none),
         prev(next.size(), none),
         box(next.size()),
+        fresh(next.size(), 0),
+        fresh_base(next.size()),
         shadow_box(next.size()),
         guarded(next.size(), 0),
         mover_of(next.size(), npos) {
@@ -331,9 +340,15 @@ struct Level_repair::Engine {
     }
     for (std::size_t k = 0; k < plan.details.size(); ++k) placed_details[k] = at(plan.details[k][0]);
     const std::vector<char> taken_over = insert_details_at_fallback(plan, report);
-    for (Vertex_id x : plan.drops)
-      if (!drop(x)) deferred.push_back(x), ++report.drops_deferred;
+    for (Vertex_id x : plan.drops) {
+      if (drop(x)) continue;
+      if (drop_after_sliding(x))
+        ++report.details_slid;
+      else
+        deferred.push_back(x), ++report.drops_deferred;
+    }
     retry_deferred();
+    for (const auto& detail : plan.details) fresh[detail[0]] = 0;
     guard_clear_shadows();
 
     clear_movers();
@@ -376,6 +391,7 @@ struct Level_repair::Engine {
         unindex_edge(u);
         link(u, v), link(v, w);
         set(v, midpoint(at(u), at(w)));
+        fresh[v] = 1, fresh_base[v] = {at(u), at(w)};
       } else {
         const Vertex_id x = next[u];
         unindex_edge(u), unindex_edge(x);
@@ -412,6 +428,34 @@ struct Level_repair::Engine {
     --size;
     refresh_shadow(a), refresh_shadow(b);
     touched.insert(touched.end(), {a, b});
+  }
+
+  // A drop blocked at the fallback can often go when a detail vertex just
+  // put next to x slides along its base edge toward x: the pocket between
+  // x's edges and its shortcut then shrinks toward the one before the level.
+  bool drop_after_sliding(Vertex_id x) {
+    for (const bool after : {true, false}) {
+      const Vertex_id n = after ? next[x] : prev[x];
+      if (!fresh[n]) continue;
+      const Point_2d home = at(n), toward = fresh_base[n][after ? 0 : 1];
+      for (int k = 1; k <= slide_steps; ++k) {
+        const double f = std::ldexp(1.0, -k);
+        move(n, {toward.x + f * (home.x - toward.x), toward.y + f * (home.y - toward.y)});
+        if (!offends(n, x) && drop(x)) return true;
+      }
+      move(n, home);
+    }
+    return false;
+  }
+
+  // Whether the edges at v meet another edge or a guarded shadow, or the
+  // guarded shadows v bounds but that of `dropping` meet an edge.
+  bool offends(Vertex_id v, Vertex_id dropping) {
+    if (edge_meets(prev[v]) || edge_meets(v)) return true;
+    if (edge_meets_shadow(prev[v], nullptr) || edge_meets_shadow(v, nullptr)) return true;
+    for (Vertex_id s : {prev[v], v, next[v]})
+      if (s != dropping && guarded[s] && shadow_meets(s)) return true;
+    return false;
   }
 
   bool drop_deferred(Vertex_id x) {

@@ -32,7 +32,8 @@ const Numeric_hierarchy& corpus_hierarchy(const std::string& set) {
 
 std::string describe(const Repair_report& r) {
   return "repair: " + std::to_string(r.base_vertices_pulled) + " base, " + std::to_string(r.detail_vertices_pulled) +
-         " detail vertices pulled, " + std::to_string(r.drops_deferred) + " drops deferred, " +
+         " detail vertices pulled, " + std::to_string(r.details_slid) + " slid, " +
+         std::to_string(r.drops_deferred) + " drops deferred, " +
          std::to_string(r.deferred_drops_taken_over) + " taken over, " + std::to_string(r.drops_forced) +
          " forced, pulled " + std::to_string(r.pull_toward_heaviest_shape) + " toward the heaviest shape" +
          (r.root_degenerate ? ", flat root" : "");

@@ -80,6 +80,7 @@ struct Repair_report {
   bool root_degenerate = false;  ///< the blended root was flat and took the heaviest shape's root shape
   std::size_t base_vertices_pulled = 0;    ///< moved base vertices pulled back toward their previous positions
   std::size_t detail_vertices_pulled = 0;  ///< detail vertices pulled toward their base edge
+  std::size_t details_slid = 0;  ///< detail vertices slid along their base edges to let a drop go
   std::size_t drops_deferred = 0;  ///< inserted vertices kept below their level: dropping them would cross an edge
   std::size_t deferred_drops_taken_over = 0;  ///< of those, replaced by a detail vertex of a finer level
   std::size_t drops_forced = 0;  ///< inserted vertices no level could drop, dropped at the end all the same
