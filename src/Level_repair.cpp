@@ -288,7 +288,7 @@ struct Level_repair::Engine {
     for (std::size_t k : set) {
       const Point_2d& a = fallback[k];
       const Point_2d& b = target[k];
-      move(movers[k], f == 0 ? a : f == 1 ? b : Point_2d{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)});
+      move(movers[k], f == 0 ? a : f == 1 ? b : between(a, b, f));
     }
   }
 
@@ -327,7 +327,8 @@ struct Level_repair::Engine {
   // the one before the level: the base vertices where they were, each detail
   // vertex on the midpoint of its base edge (or on the deferred inserted
   // vertex it takes over). The level's inserted vertices are dropped there
-  // if that keeps the polygon simple, and deferred otherwise; the edges the
+  // if that keeps the polygon simple, or sliding a detail vertex beside them
+  // along its base edge lets it, and deferred otherwise; the edges the
   // drops leave are then kept simple with the rest. Then the base vertices
   // move to their placed mean, the detail vertices following their base
   // edges' midpoints, and are pulled back as far as needed; then the detail
@@ -371,6 +372,10 @@ struct Level_repair::Engine {
   }
 
   static Point_2d midpoint(const Point_2d& a, const Point_2d& b) { return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; }
+  // The point a fraction f of the way from a to b.
+  static Point_2d between(const Point_2d& a, const Point_2d& b, double f) {
+    return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+  }
 
   void clear_movers() { movers.clear(), fallback.clear(), target.clear(); }
   // A vertex already dropped at this level just takes its target.
@@ -440,7 +445,7 @@ struct Level_repair::Engine {
       const Point_2d home = at(n), toward = fresh_base[n][after ? 0 : 1];
       for (int k = 1; k <= slide_steps; ++k) {
         const double f = std::ldexp(1.0, -k);
-        move(n, {toward.x + f * (home.x - toward.x), toward.y + f * (home.y - toward.y)});
+        move(n, between(toward, home, f));
         if (!offends(n, x) && drop(x)) return true;
       }
       move(n, home);
@@ -548,10 +553,6 @@ struct Level_repair::Engine {
     for (std::size_t k = 0; k < n; ++k)
       if (in[k]) out.push_back(k);
     return out;
-  }
-
-  static Point_2d between(const Point_2d& a, const Point_2d& b, double f) {
-    return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
   }
 
   // Puts the points of `part` in `points` at the shape's, fitted to them.
