@@ -29,8 +29,9 @@ constexpr std::size_t npos = static_cast<std::size_t>(-1);
 // Bisection steps of a pull-back: the blend factor to 2^-24.
 constexpr int bisection_steps = 24;
 // A detail vertex sliding to free a drop: from the midpoint of its base
-// edge to 1/4, 1/8, ... of it.
+// edge to 1/4, 1/8, ... of it, then over a grid of 1/64 steps along it.
 constexpr int slide_steps = 30;
+constexpr int slide_grid = 64;
 // The last resort's search: a grid of 1/64 steps, then bisection to 2^-22.
 constexpr int pull_grid = 64;
 constexpr int pull_bisection_steps = 16;
@@ -436,18 +437,23 @@ struct Level_repair::Engine {
   }
 
   // A drop blocked at the fallback can often go when a detail vertex just
-  // put next to x slides along its base edge toward x: the pocket between
-  // x's edges and its shortcut then shrinks toward the one before the level.
+  // put next to x slides along its base edge: toward x, the pocket between
+  // x's edges and its shortcut shrinks toward the one before the level;
+  // elsewhere on the edge, the shortcut may pass what blocked it.
   bool drop_after_sliding(Vertex_id x) {
     for (const bool after : {true, false}) {
       const Vertex_id n = after ? next[x] : prev[x];
       if (!fresh[n]) continue;
       const Point_2d home = at(n), toward = fresh_base[n][after ? 0 : 1];
-      for (int k = 1; k <= slide_steps; ++k) {
-        const double f = std::ldexp(1.0, -k);
-        move(n, between(toward, home, f));
-        if (!offends(n, x) && drop(x)) return true;
-      }
+      const auto slide_frees_x = [&](const Point_2d& p) {
+        move(n, p);
+        return !offends(n, x) && drop(x);
+      };
+      for (int k = 1; k <= slide_steps; ++k)
+        if (slide_frees_x(between(toward, home, std::ldexp(1.0, -k)))) return true;
+      for (int k = 1; k < slide_grid; ++k)
+        if (slide_frees_x(between(fresh_base[n][0], fresh_base[n][1], static_cast<double>(k) / slide_grid)))
+          return true;
       move(n, home);
     }
     return false;
