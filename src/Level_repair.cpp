@@ -459,12 +459,15 @@ struct Level_repair::Engine {
     return false;
   }
 
-  // Whether the edges at v meet another edge or a guarded shadow, or the
-  // guarded shadows v bounds but that of `dropping` meet an edge.
+  // Whether the edges at v, but the one to `dropping` (which its drop
+  // removes), meet another edge or a guarded shadow, or the guarded shadows
+  // of v's neighbours but `dropping` meet an edge.
   bool offends(Vertex_id v, Vertex_id dropping) {
-    if (edge_meets(prev[v]) || edge_meets(v)) return true;
-    if (edge_meets_shadow(prev[v], nullptr) || edge_meets_shadow(v, nullptr)) return true;
-    for (Vertex_id s : {prev[v], v, next[v]})
+    for (Vertex_id a : {prev[v], v}) {
+      if (a == dropping || next[a] == dropping) continue;
+      if (edge_meets(a) || edge_meets_shadow(a, nullptr)) return true;
+    }
+    for (Vertex_id s : {prev[v], next[v]})
       if (s != dropping && guarded[s] && shadow_meets(s)) return true;
     return false;
   }
@@ -501,14 +504,16 @@ struct Level_repair::Engine {
     return out;
   }
 
-  // When the forced drops break the polygon, a part of it around the edges
-  // that meet is pulled toward the same vertices of the heaviest shape,
+  // When the polygon is not simple (the forced drops broke it, or a
+  // pull-back whose fallback was not simple either), a part of it around the
+  // edges that meet is pulled toward the same vertices of the heaviest shape,
   // fitted to them by the least-squares similarity: the vertices within
   // `reach` steps along the ring of those edges, the reach doubling until
   // the polygon with that part at the fitted shape is simple. With the
   // whole polygon it is: the construction made every level polygon of every
   // shape simple. Then the part moves from the fitted shape toward its
-  // blended place as far as the polygon stays simple.
+  // blended place as far as the polygon stays simple. The engine's indexes
+  // are not updated: nothing reads them before the next `start`.
   void pull_toward_heaviest_shape(const std::vector<Vertex_id>& crossing, Repair_report& report) {
     std::vector<Vertex_id> ring;
     for (Vertex_id v = first_alive(), w = v; ring.empty() || w != v; w = next[w]) ring.push_back(w);
@@ -518,14 +523,16 @@ struct Level_repair::Engine {
     if (!std::all_of(current.begin(), current.end(), [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
       return;
     Simplicity_sweep sweep;
-    if (sweep.is_simple(current.data(), n)) return;
+    const auto [i, j] = sweep.smallest_meeting_pair(current.data(), n);
+    if (i == Simplicity_sweep::npos) return;
     std::vector<char> crosses(next.size(), 0);
     for (Vertex_id v : crossing) crosses[v] = 1;
     std::vector<std::size_t> seeds;
     for (std::size_t k = 0; k < n; ++k)
       if (crosses[ring[k]]) seeds.push_back(k);
+    if (seeds.empty()) seeds = {i, (i + 1) % n, j, (j + 1) % n};  // broken otherwise than by a forced drop
     for (std::size_t reach = 1;; reach *= 2) {
-      const bool whole = seeds.empty() || 2 * reach + 1 >= n;
+      const bool whole = 2 * reach + 1 >= n;
       const std::vector<std::size_t> part = whole ? all_indices(n) : ring_neighbourhood(seeds, reach, n);
       std::vector<Point_2d> start = current;
       fit_part(shape, part, start);
@@ -597,6 +604,7 @@ struct Level_repair::Engine {
     return simple;
   }
 
+  // The ring has at least three vertices.
   Vertex_id first_alive() const {
     Vertex_id v = 0;
     while (!alive(v)) ++v;
@@ -614,6 +622,7 @@ struct Level_repair::Engine {
       dot += fx * tx + fy * ty, cross += fx * ty - fy * tx, norm += fx * fx + fy * fy;
       dot_mirrored += fx * tx - fy * ty, cross_mirrored += fx * ty + fy * tx;
     }
+    if (!(norm > 0)) return to;  // the shape's points coincide: nothing to fit
     const bool mirror = dot_mirrored * dot_mirrored + cross_mirrored * cross_mirrored > dot * dot + cross * cross;
     const double a = (mirror ? dot_mirrored : dot) / norm, b = (mirror ? cross_mirrored : cross) / norm;
     std::vector<Point_2d> out(from.size());
@@ -653,6 +662,7 @@ void Level_repair::start(double* state, std::size_t heaviest, Repair_report& rep
   Engine& e = *engine_;
   e.state = state;
   e.heaviest = heaviest;
+  std::fill(e.fresh.begin(), e.fresh.end(), 0);
   e.edges.clear();
   e.shadows.clear();
   std::fill(e.guarded.begin(), e.guarded.end(), 0);
@@ -690,7 +700,6 @@ void Level_repair::finish(double* state, Repair_report& report) {
   Engine& e = *engine_;
   e.state = state;
   e.retry_deferred();
-  if (e.deferred.empty()) return;
   report.drops_forced = e.deferred.size();
   e.pull_toward_heaviest_shape(e.force_deferred_drops(), report);
 }

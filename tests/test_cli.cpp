@@ -314,8 +314,8 @@ TEST_F(Cli, RepairSaysWhenItTookTheLastResort) {
   const Outcome r = run("blend " + set + "a.poly " + set + "b.poly -w 0.79048283710144462,0.11343992014881224 --repair -o " +
                         path("forced.poly"));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "could not be dropped at their levels;")) << r.output;
-  EXPECT_TRUE(contains(r.output, "% toward the heaviest shape")) << r.output;
+  EXPECT_TRUE(contains(r.output, "1 refinement vertices could not be dropped at their levels\n")) << r.output;
+  EXPECT_TRUE(contains(r.output, "% toward the heaviest shape to make it simple")) << r.output;
   EXPECT_EQ(run("check " + path("forced.poly")).code, 0);
 }
 

@@ -148,14 +148,12 @@ Random_blends blend_random_sets(bool size_restriction) {
       EXPECT_TRUE(report.simple) << "trial " << trial << ", mix " << mix << ": " << report.reason << "; "
                                  << describe(r);
       EXPECT_TRUE(r.simple) << "trial " << trial << ", mix " << mix;
-      if (r.pull_toward_heaviest_shape > 0) EXPECT_GT(r.drops_forced, 0u) << "trial " << trial;
       ++totals.blends;
       totals.repaired += r.repaired;
       totals.forced += r.drops_forced > 0;
       totals.worst_pull = std::max(totals.worst_pull, r.pull_toward_heaviest_shape);
       totals.pull_sum += r.pull_toward_heaviest_shape;
       totals.pulled_share_sum += static_cast<double>(r.vertices_pulled_toward_heaviest_shape) / static_cast<double>(out.size());
-      if (r.pull_toward_heaviest_shape > 0) EXPECT_GT(r.vertices_pulled_toward_heaviest_shape, 0u);
       if (r.repaired)
         (r.drops_forced ? totals.forced_distance_sum : totals.other_distance_sum) +=
             relative_distance(plain.blend(w, mix % 2 == 1), out);
@@ -200,6 +198,8 @@ TEST(Repair, UndroppableRefinementVertexPullsTowardTheHeaviestShape) {
   EXPECT_GT(r.drops_forced, 0u);
   EXPECT_GT(r.pull_toward_heaviest_shape, 0);
   EXPECT_LT(r.pull_toward_heaviest_shape, 1);
+  EXPECT_GT(r.vertices_pulled_toward_heaviest_shape, 0u);
+  EXPECT_LT(r.vertices_pulled_toward_heaviest_shape, out.size()) << "the pull is local here";
   EXPECT_TRUE(r.simple);
   EXPECT_TRUE(check_simple(out).simple) << check_simple(out).reason;
   EXPECT_TRUE(same_bits(repaired.blend(w), out)) << "the same frame twice";

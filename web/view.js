@@ -176,7 +176,7 @@ function render(result) {
   drawing.blend.shape.setAttribute("d", pathData(result.points));
   const pulled = result.repair && result.repair.pulled_toward_heaviest_shape;
   const repaired = !result.repair ? ""
-    : pulled ? ` (repaired; ${result.repair.vertices_pulled} vertices pulled ${(100 * pulled).toFixed(1)}% toward the heaviest shape)`
+    : pulled ? ` (repaired; ${result.repair.vertices_pulled} vertices pulled ${pulled < 0.0005 ? "<0.1" : (100 * pulled).toFixed(1)}% toward the heaviest shape)`
     : result.repair.repaired ? " (repaired)" : " (simple, no repair needed)";
   $("blend-caption").textContent = result.level
     ? `hierarchical blend (outline) and its hierarchy at level ${result.level.level}: triangles coloured by level`

@@ -80,14 +80,15 @@ struct Repair_report {
   bool root_degenerate = false;  ///< the blended root was flat and took the heaviest shape's root shape
   std::size_t base_vertices_pulled = 0;    ///< moved base vertices pulled back toward their previous positions
   std::size_t detail_vertices_pulled = 0;  ///< detail vertices pulled toward their base edge
-  std::size_t details_slid = 0;  ///< detail vertices slid along their base edges to let a drop go
+  std::size_t details_slid = 0;  ///< drops freed by sliding a detail vertex along its base edge
   std::size_t drops_deferred = 0;  ///< inserted vertices kept below their level: dropping them would cross an edge
   std::size_t deferred_drops_taken_over = 0;  ///< of those, replaced by a detail vertex of a finer level
   std::size_t drops_forced = 0;  ///< inserted vertices no level could drop, dropped at the end all the same
-  /// How far the output was pulled toward the heaviest shape, fitted by a
-  /// similarity, to keep it simple after forced drops: 0 not at all, 1 all the way.
+  /// How far part of the output was pulled toward the heaviest shape (at the
+  /// root triangle's weights), fitted by a similarity, to make it simple:
+  /// 0 not at all, 1 all the way.
   double pull_toward_heaviest_shape = 0;
-  /// How many vertices around the edges the forced drops broke were pulled so.
+  /// How many vertices, around the edges that met, were pulled so.
   std::size_t vertices_pulled_toward_heaviest_shape = 0;
 };
 

@@ -224,21 +224,29 @@ void write_weights_svg(const std::string& path, Spec_session& session, double t)
   canvas.save(path);
 }
 
+// A share as a percentage with one decimal; "<0.1%" rather than "0.0%".
+std::string percent(double share) {
+  if (share < 0.0005) return "<0.1%";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f%%", 100 * share);
+  return text;
+}
+
 // Says on standard error what the repair of `what` had to do beyond pulling
 // vertices back; false when the output is not simple.
 bool report_repair(const Repair_report& r, const std::string& what) {
   if (r.root_degenerate)
     std::cerr << "polyblend: note: " << what << ": the blended root triangle was flat; it took the heaviest shape's\n";
-  if (r.pull_toward_heaviest_shape > 0) {
-    char percent[16];
-    std::snprintf(percent, sizeof percent, "%.1f%%", 100 * r.pull_toward_heaviest_shape);
+  if (r.drops_forced > 0)
     std::cerr << "polyblend: note: " << what << ": " << r.drops_forced
-              << " refinement vertices could not be dropped at their levels; " << r.vertices_pulled_toward_heaviest_shape
-              << " vertices of the output were pulled " << percent << " toward the heaviest shape\n";
-  }
+              << " refinement vertices could not be dropped at their levels\n";
+  if (r.pull_toward_heaviest_shape > 0)
+    std::cerr << "polyblend: note: " << what << ": " << r.vertices_pulled_toward_heaviest_shape
+              << " vertices of the output were pulled " << percent(r.pull_toward_heaviest_shape)
+              << " toward the heaviest shape to make it simple\n";
   if (r.simple) return true;
   std::cerr << "polyblend: warning: " << what
-            << " is not simple after repair: the heaviest shape is not simple in doubles either (doc/blending.md)\n";
+            << " is not simple after repair (doc/blending.md, Self-intersection repair)\n";
   return false;
 }
 

@@ -38,8 +38,8 @@ class Level_repair {
   /// After they are placed: the level below is made simple.
   void end_level(int level, double* state, Repair_report& report);
   /// After the last level: the inserted vertices still left are dropped;
-  /// if some of them could not go without crossing an edge, the polygon is
-  /// pulled toward the heaviest shape until it is simple.
+  /// if the polygon is then not simple, part of it is pulled toward the
+  /// heaviest shape until it is. The engine is then done with the frame.
   void finish(double* state, Repair_report& report);
 
  private:
