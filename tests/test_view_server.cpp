@@ -55,6 +55,12 @@ void expect_same_polygon(const Polygon_2d& actual, const Polygon_2d& expected) {
   }
 }
 
+// The library's own hierarchy of a session's shapes.
+polyblend::Numeric_hierarchy library_hierarchy(const Spec_session& session) {
+  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
+  return polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+}
+
 json post(const Running_server& server, const std::string& path, const json& body, int expected_status = 200) {
   const auto res = server.client().Post(path.c_str(), body.dump(), "application/json");
   EXPECT_TRUE(res);
@@ -78,9 +84,7 @@ class View_server_set : public ::testing::Test {
 
 TEST_F(View_server_set, BlendIsTheLibrarysBlendBitForBit) {
   // The library's own hierarchy of the same shapes, blended by a fresh Blender.
-  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
-  const polyblend::Numeric_hierarchy h =
-      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+  const polyblend::Numeric_hierarchy h = library_hierarchy(session);
   for (const bool scaling : {false, true}) {
     // Normalised once these sum to 1 - 2^-53: normalised twice they would change.
     const std::vector<double> weights{0.4, 0.7};
@@ -98,9 +102,7 @@ TEST(View_server, RepairIsTheLibrarysRepairedBlend) {
   const std::vector<std::string> files = polyblend_test::set_files("jet-spider-n300");
   Spec_session session(polyblend::cli::uniform_spec(files, 300), polyblend::cli::read_shapes(files), {});
   Running_server server(session);
-  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
-  const polyblend::Numeric_hierarchy h =
-      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+  const polyblend::Numeric_hierarchy h = library_hierarchy(session);
   const std::vector<double> weights{0.5, 0.5};
   ASSERT_FALSE(polyblend::check_simple(polyblend::blend(h, weights)).simple);
   const json answer = post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}});
@@ -119,14 +121,11 @@ TEST(View_server, RepairAnswerSaysHowFarTheLastResortPulled) {
   const std::vector<std::string> files = {dir + "a.poly", dir + "b.poly"};
   Spec_session session(polyblend::cli::uniform_spec(files, 25), polyblend::cli::read_shapes(files), {});
   Running_server server(session);
-  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
-  const polyblend::Numeric_hierarchy h =
-      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+  const polyblend::Numeric_hierarchy h = library_hierarchy(session);
   const std::vector<double> weights{0.79048283710144462, 0.11343992014881224};
   polyblend::Blender blender(h, polyblend::Blender_options{true});
-  expect_same_polygon(points_of(post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}})["points"]),
-                      blender.blend(weights));
   const json answer = post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}});
+  expect_same_polygon(points_of(answer["points"]), blender.blend(weights));
   ASSERT_GT(blender.repair_report().pull_toward_heaviest_shape, 0);
   EXPECT_EQ(answer["repair"]["pulled_toward_heaviest_shape"].get<double>(),
             blender.repair_report().pull_toward_heaviest_shape);
