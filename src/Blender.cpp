@@ -535,8 +535,7 @@ void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) 
   reconstruct<traced>(f, stop_level, trace);
   if (!repair_ || level_is_simple(stop_level)) return;
   report_.repaired = true;
-  reconstruct_repaired<traced>(f, stop_level, trace);
-  report_.simple = level_is_simple(stop_level);
+  reconstruct_repaired<traced>(f, stop_level, trace);  // sets report_.simple
 }
 
 bool Blender::level_is_simple(int level) {

@@ -513,18 +513,19 @@ struct Level_repair::Engine {
   // whole polygon it is: the construction made every level polygon of every
   // shape simple. Then the part moves from the fitted shape toward its
   // blended place as far as the polygon stays simple. The engine's indexes
-  // are not updated: nothing reads them before the next `start`.
-  void pull_toward_heaviest_shape(const std::vector<Vertex_id>& crossing, Repair_report& report) {
+  // are not updated: nothing reads them before the next `start`. Returns
+  // whether the polygon is simple (exact sweep).
+  bool pull_toward_heaviest_shape(const std::vector<Vertex_id>& crossing, Repair_report& report) {
     std::vector<Vertex_id> ring;
     for (Vertex_id v = first_alive(), w = v; ring.empty() || w != v; w = next[w]) ring.push_back(w);
     const std::size_t n = ring.size();
     std::vector<Point_2d> current(n), shape(n);
     for (std::size_t k = 0; k < n; ++k) current[k] = at(ring[k]), shape[k] = h.points(heaviest)[ring[k]];
     if (!std::all_of(current.begin(), current.end(), [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
-      return;
+      return false;
     Simplicity_sweep sweep;
     const auto [i, j] = sweep.smallest_meeting_pair(current.data(), n);
-    if (i == Simplicity_sweep::npos) return;
+    if (i == Simplicity_sweep::npos) return true;
     std::vector<char> crosses(next.size(), 0);
     for (Vertex_id v : crossing) crosses[v] = 1;
     std::vector<std::size_t> seeds;
@@ -539,14 +540,14 @@ struct Level_repair::Engine {
       if (whole && !sweep.is_simple(start.data(), n))
         for (std::size_t k : part) start[k] = shape[k];  // rounding broke the fitted copy
       if (!sweep.is_simple(start.data(), n)) {
-        if (whole) return;
+        if (whole) return false;
         continue;
       }
       const double f = largest_simple_factor(start, current, part, sweep);
       for (std::size_t k : part) set(ring[k], between(start[k], current[k], f));
       report.pull_toward_heaviest_shape = 1 - f;
       report.vertices_pulled_toward_heaviest_shape = part.size();
-      return;
+      return true;  // the factor's polygon was swept simple
     }
   }
 
@@ -701,7 +702,7 @@ void Level_repair::finish(double* state, Repair_report& report) {
   e.state = state;
   e.retry_deferred();
   report.drops_forced = e.deferred.size();
-  e.pull_toward_heaviest_shape(e.force_deferred_drops(), report);
+  report.simple = e.pull_toward_heaviest_shape(e.force_deferred_drops(), report);
 }
 
 }  // namespace internal

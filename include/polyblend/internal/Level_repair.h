@@ -39,7 +39,8 @@ class Level_repair {
   void end_level(int level, double* state, Repair_report& report);
   /// After the last level: the inserted vertices still left are dropped;
   /// if the polygon is then not simple, part of it is pulled toward the
-  /// heaviest shape until it is. The engine is then done with the frame.
+  /// heaviest shape until it is. Sets `report.simple` (exact sweep). The
+  /// engine is then done with the frame.
   void finish(double* state, Repair_report& report);
 
  private:
