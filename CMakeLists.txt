@@ -42,6 +42,7 @@ add_library(polyblend
   src/io/text_file.cpp
   src/Numeric_hierarchy.cpp
   src/Blender.cpp
+  src/shape_measures.cpp
   src/Turning_function_2.cpp
   src/largest_turning_distance.cpp
   src/resample.cpp

@@ -3,6 +3,7 @@
 #define POLYBLEND_TEST_GEOMETRY_H
 
 #include <polyblend/Point_2d.h>
+#include <polyblend/shape_measures.h>
 
 #include <gtest/gtest.h>
 
@@ -22,14 +23,7 @@ inline Point_2d rotated(const Point_2d& p, const Point_2d& centre, double angle)
   return {centre.x + c * x - s * y, centre.y + s * x + c * y};
 }
 
-inline double signed_area(const Polygon_2d& polygon) {
-  double twice = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Point_2d &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
-    twice += a.x * b.y - a.y * b.x;
-  }
-  return 0.5 * twice;
-}
+using polyblend::signed_area;
 
 inline Point_2d centroid(const Polygon_2d& polygon) {
   Point_2d c;

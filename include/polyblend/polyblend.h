@@ -24,6 +24,7 @@
 #include <polyblend/io/wkt.h>
 #include <polyblend/limits.h>
 #include <polyblend/resample.h>
+#include <polyblend/shape_measures.h>
 #include <polyblend/verify_hierarchy.h>
 
 /// Everything of polyblend: the exact construction (kernel points, CGAL
