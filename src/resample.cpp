@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -231,6 +232,27 @@ double aligned_start(const std::vector<Prepared_outline>& prepared, std::size_t 
   }
 }
 
+// The arc length on outline `shape` where its start should be: of
+// `alignment_samples` evenly spaced starts, the one whose evenly spaced
+// samples lie closest to the first outline's, in the sum of squared
+// distances, as the shapes are placed (both walked counterclockwise).
+double start_in_place(const std::vector<Prepared_outline>& prepared, std::size_t shape, std::size_t alignment_samples) {
+  const Measured_outline &first = prepared[0].outline, &outline = prepared[shape].outline;
+  const std::size_t m = alignment_samples;
+  const Polygon_2d p = points_of(first, even_samples(first, 0.0, m)), q = points_of(outline, even_samples(outline, 0.0, m));
+  std::size_t best = 0;
+  double best_sum = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < m; ++k) {
+    double sum = 0;
+    for (std::size_t i = 0; i < m && sum < best_sum; ++i) {
+      const Point_2d &a = p[i], &b = q[(i + k) % m];
+      sum += (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
+    }
+    if (sum < best_sum) best_sum = sum, best = k;
+  }
+  return static_cast<double>(best) * outline.perimeter() / static_cast<double>(m);
+}
+
 // The anchors of every shape as indices of its counterclockwise walk, in
 // the order met on that walk from anchor 0, checked.
 std::vector<std::vector<std::size_t>> walk_anchors(const std::vector<Prepared_outline>& prepared,
@@ -332,7 +354,10 @@ std::vector<Polygon_2d> corresponding_outlines(const std::vector<Polygon_2d>& ou
       samples.push_back(sample(prepared[s].outline, anchored_spans(prepared[s].outline, walks[s], index), true));
   } else {
     for (std::size_t s = 0; s < prepared.size(); ++s) {
-      const double start = s > 0 && options.align_starts ? aligned_start(prepared, s, options.alignment_samples) : 0.0;
+      double start = 0.0;
+      if (s > 0 && options.align_starts)
+        start = options.align_in_place ? start_in_place(prepared, s, options.alignment_samples)
+                                       : aligned_start(prepared, s, options.alignment_samples);
       samples.push_back(even_samples(prepared[s].outline, start, n));
     }
   }

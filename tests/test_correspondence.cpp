@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -118,13 +119,15 @@ TEST(Corresponding_outlines, AlignsARotatedRestartedCopyWithTheKnownShift) {
   // copy[i] is bird[i + 37] moved: bird's vertex 0 is the copy's vertex m - 37,
   // which the optimal shift must find (P's start moves forward to match Q's).
   const Polygon_2d copy = restarted(moved(bird), 37);
+  Correspondence_options turning;
+  turning.align_in_place = false;
   for (const std::size_t n : {m, std::size_t{64}}) {
-    const std::vector<Polygon_2d> out = corresponding_outlines({bird, copy}, n);
+    const std::vector<Polygon_2d> out = corresponding_outlines({bird, copy}, n, turning);
     EXPECT_LT(distance(out[1][0], copy[m - 37]), 1e-9);
     EXPECT_LT(max_distance(out[1], moved(out[0])), 1e-9) << "n " << n;
   }
   // The copy given clockwise is walked backwards, and aligned all the same.
-  const std::vector<Polygon_2d> out = corresponding_outlines({bird, reversed(copy)}, m);
+  const std::vector<Polygon_2d> out = corresponding_outlines({bird, reversed(copy)}, m, turning);
   EXPECT_LT(max_distance(out[1], moved(out[0])), 1e-9);
 }
 
@@ -134,8 +137,38 @@ TEST(Corresponding_outlines, AlignsACopyRestartedBetweenVertices) {
   const Point_2d &a = bird[120], &b = bird[121];
   Polygon_2d copy{{a.x + (b.x - a.x) / 3, a.y + (b.y - a.y) / 3}};
   for (std::size_t i = 121; i < 120 + bird.size() + 1; ++i) copy.push_back(bird[i % bird.size()]);
-  const std::vector<Polygon_2d> out = corresponding_outlines({bird, moved(copy)}, 150);
+  Correspondence_options turning;
+  turning.align_in_place = false;
+  const std::vector<Polygon_2d> out = corresponding_outlines({bird, moved(copy)}, 150, turning);
   EXPECT_LT(max_distance(out[1], moved(out[0])), 1e-9);
+}
+
+// In place, the start is the one whose samples lie closest to the first
+// outline's: a copy restarted at a vertex and moved a little is matched to
+// within a spacing of the 512 trial starts, and an upright bird and donkey
+// are matched head to head, where the turning function turns the donkey
+// round and their linear blend collapses.
+TEST(Corresponding_outlines, AlignsInPlaceWhereTheShapesAre) {
+  const std::vector<Polygon_2d> pair = load_outlines("paper-bird-donkey-n200");
+  const Polygon_2d& bird = pair[0];
+  Polygon_2d copy = restarted(bird, 37);
+  for (Point_2d& p : copy) p = {p.x + 3, p.y - 2};
+  double perimeter = 0;
+  for (std::size_t i = 0; i < bird.size(); ++i) perimeter += distance(bird[i], bird[(i + 1) % bird.size()]);
+  const std::vector<Polygon_2d> out = corresponding_outlines({bird, copy}, 100);
+  EXPECT_LT(distance(out[1][0], {out[0][0].x + 3, out[0][0].y - 2}), perimeter / 512);
+  const auto kept_area = [](const std::vector<Polygon_2d>& o) {
+    Polygon_2d mid;
+    for (std::size_t i = 0; i < o[0].size(); ++i) mid.push_back({0.5 * (o[0][i].x + o[1][i].x), 0.5 * (o[0][i].y + o[1][i].y)});
+    return signed_area(mid) / (0.5 * (signed_area(o[0]) + signed_area(o[1])));
+  };
+  Correspondence_options turning;
+  turning.align_in_place = false;
+  const double in_place = kept_area(corresponding_outlines(pair, 200));
+  const double by_turning = kept_area(corresponding_outlines(pair, 200, turning));
+  std::printf("[ info     ] bird and donkey, linear blend at 0.5: %.0f%% of the mean area aligned in place, %.0f%% by "
+              "the turning function\n", 100 * in_place, 100 * by_turning);
+  EXPECT_GT(in_place, 0.75);
 }
 
 TEST(Corresponding_outlines, AlignsLargeOutlinesThroughResampledCopies) {
@@ -144,11 +177,13 @@ TEST(Corresponding_outlines, AlignsLargeOutlinesThroughResampledCopies) {
   // the start is right to a few of their spacings; on the whole outlines, exactly.
   const Polygon_2d italy = load_outlines("geo-italy-greece-japan-n2000")[1];
   const Polygon_2d copy = restarted(moved(italy), 1234);
-  const std::vector<Polygon_2d> out = corresponding_outlines({italy, copy}, 500);
+  Correspondence_options turning;
+  turning.align_in_place = false;
+  const std::vector<Polygon_2d> out = corresponding_outlines({italy, copy}, 500, turning);
   double perimeter = 0;
   for (std::size_t i = 0; i < copy.size(); ++i) perimeter += distance(copy[i], copy[(i + 1) % copy.size()]);
   EXPECT_LT(distance(out[1][0], moved(out[0][0])), 8 * perimeter / 512);
-  Correspondence_options whole;
+  Correspondence_options whole = turning;
   whole.alignment_samples = 2000;
   EXPECT_LT(max_distance(corresponding_outlines({italy, copy}, 500, whole)[1], moved(out[0])), 1e-9);
 }

@@ -28,9 +28,15 @@ struct Correspondence_options {
   /// indices on outlines of one orientation do that).
   std::vector<std::vector<std::size_t>> anchors;
   /// Without anchors: start every outline after the first at the point that
-  /// matches the first outline's vertex 0, by the turning-function optimal
-  /// shift. false keeps every outline's own vertex 0 as its start.
+  /// matches the first outline's vertex 0. false keeps every outline's own
+  /// vertex 0 as its start.
   bool align_starts = true;
+  /// How starts are aligned: true (the default) by the shapes where they
+  /// are, the start whose evenly spaced samples lie closest to the first
+  /// outline's, in the sum of squared distances over the cyclic shifts;
+  /// false by the optimal shift of the turning-function distance, which
+  /// ignores where the shapes are and how they are turned.
+  bool align_in_place = true;
   /// For aligning starts, an outline with more vertices than this is
   /// compared through its arc-length resampling to this many vertices, which
   /// places its start to within a few spacings of that resampling (the

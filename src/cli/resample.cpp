@@ -121,7 +121,7 @@ void add_resample(CLI::App& app, int& exit_code) {
                   "Anchors of one input, SHAPE:I,J,... (shape in input order, vertex indices as read, from 0); "
                   "once per input, the k-th anchors of all inputs correspond")
       ->allow_extra_args(false);
-  sub->add_flag("--no-align", cmd->no_align, "Start every output at its input's vertex 0 (no turning-function alignment)");
+  sub->add_flag("--no-align", cmd->no_align, "Start every output at its input's vertex 0 (no alignment of the starts)");
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
 }
 
