@@ -2,6 +2,7 @@
 #include <polyblend/Invalid_input.h>
 #include <polyblend/internal/Level_repair.h>
 #include <polyblend/internal/blend_triangle.h>
+#include <polyblend/shape_measures.h>
 
 #include <emmintrin.h>
 
@@ -227,6 +228,13 @@ Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& opti
       output_(hierarchy.input_vertex_count()) {
   plan_steps();
   plan_placement_order();
+  if (options.repair) unplaced_.reserve(state_.size());
+  if (options.placement == Placement::fit_to_inputs) {
+    const Numeric_hierarchy& h = hierarchy;
+    vertex_slot_.assign(h.topology().vertex_count(), 0);
+    for (std::size_t k = 0; k < h.triangle_count(); ++k) vertex_slot_[h.detail_[k]] = static_cast<std::uint32_t>(k);
+    shape_share_.resize(h.shape_count());
+  }
 }
 
 Blender::Blender(Blender&&) noexcept = default;
@@ -351,24 +359,44 @@ Blender::Frame_weights Blender::load(const Triangle_weights& weights) {
 // and so its sine and cosine accurate, down long chains.
 template <class Count>
 void Blender::blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
+  if (options_.triangle_blend == Triangle_blend::paper)
+    blend_pairs<Triangle_blend::paper>(f, n, first, size);
+  else
+    blend_pairs<Triangle_blend::frame>(f, n, first, size);
+}
+
+template <Triangle_blend kind, class Count>
+void Blender::blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
   const Numeric_hierarchy::Slot_pair* pairs = hierarchy_->pairs_.data();
   for (std::size_t i = 0; i < size; i += 2) {
     const std::size_t k = first + i, p = k / 2;
     const Numeric_hierarchy::Slot_pair* data = pairs + p * n;
     const double* w = f.shape + 2 * p * f.pair_stride;
-    const auto sample = [&](std::size_t s) {
-      const Numeric_hierarchy::Slot_pair& d = data[s];
-      return internal::Shape_sample<Lanes, internal::Lane_mask>{
-          Lanes::load(w + 2 * s),   internal::Lane_mask::load(d.left), Lanes::load(d.at_apex),
-          Lanes::load(d.at_start), Lanes::load(d.at_end),              Lanes::load(d.angle)};
-    };
     const Lanes ref_angle = f.heaviest != npos
                                 ? Lanes::load(data[f.heaviest].angle)
                                 : Lanes(_mm_set_pd(data[internal::heaviest_shape(n, w + 1, 2)].angle[1],
                                                    data[internal::heaviest_shape(n, w, 2)].angle[0]));
-    const internal::Blended<Lanes> b = hierarchy_->close_angles_[p]
-                                           ? internal::blend_samples<false>(n, sample, ref_angle)
-                                           : internal::blend_samples<true>(n, sample, ref_angle);
+    const auto blend = [&](auto wrap) {
+      constexpr bool wrapped = decltype(wrap)::value;
+      if constexpr (kind == Triangle_blend::paper) {
+        const auto sample = [&](std::size_t s) {
+          const Numeric_hierarchy::Slot_pair& d = data[s];
+          return internal::Shape_sample<Lanes, internal::Lane_mask>{
+              Lanes::load(w + 2 * s),   internal::Lane_mask::load(d.left), Lanes::load(d.at_apex),
+              Lanes::load(d.at_start), Lanes::load(d.at_end),              Lanes::load(d.angle)};
+        };
+        return internal::blend_samples<wrapped>(n, sample, ref_angle);
+      } else {
+        const auto sample = [&](std::size_t s) {
+          const Numeric_hierarchy::Slot_pair& d = data[s];
+          return internal::Frame_sample<Lanes>{Lanes::load(w + 2 * s), Lanes::load(d.base), Lanes::load(d.apex_x),
+                                               Lanes::load(d.apex_y), Lanes::load(d.angle)};
+        };
+        return internal::blend_frame_samples<wrapped>(n, sample, ref_angle);
+      }
+    };
+    const internal::Blended<Lanes> b = hierarchy_->close_angles_[p] ? blend(std::false_type())
+                                                                     : blend(std::true_type());
     b.shape.base.store(&base_[i]);
     b.shape.apex.x.store(&apex_x_[i]);
     b.shape.apex.y.store(&apex_y_[i]);
@@ -528,14 +556,93 @@ void Blender::reconstruct_repaired(const Frame_weights& f, int stop_level, Blend
 }
 
 // The plain reconstruction, and with repair on, when it leaves the polygon
-// of `stop_level` not simple, the repaired one.
+// of `stop_level` not simple, the repaired one; each put in place.
 template <bool traced>
 void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   report_ = {};
   reconstruct<traced>(f, stop_level, trace);
+  place_polygon(f, stop_level);
   if (!repair_ || level_is_simple(stop_level)) return;
   report_.repaired = true;
   reconstruct_repaired<traced>(f, stop_level, trace);  // sets report_.simple
+  if (options_.placement == Placement::paper || !report_.simple) return;
+  // The placement is a rigid motion in doubles: its rounding can make close
+  // edges meet, or lose detail far smaller than the polygon's distance from
+  // the origin, so the placed polygon is checked again and the repaired one
+  // kept where the reconstruction put it when the placed one is not simple.
+  unplaced_.assign(state_.begin(), state_.end());
+  place_polygon(f, stop_level);
+  if (level_is_simple(stop_level)) return;
+  state_.swap(unplaced_);
+  report_.placed = false;
+}
+
+void Blender::place_polygon(const Frame_weights& f, int stop_level) {
+  if (options_.placement == Placement::paper) return;
+  if (stop_level == 0) {
+    struct Input_ids {
+      std::size_t count;
+      Vertex_id operator[](std::size_t i) const { return static_cast<Vertex_id>(i); }
+      std::size_t size() const { return count; }
+    };
+    fit_to_inputs(f, Input_ids{hierarchy_->input_vertex_count()});
+  } else {
+    fit_to_inputs(f, hierarchy_->topology().polygon_at_level(stop_level));
+  }
+}
+
+// Puts the vertices `ids` in place by a rigid motion: turned by the weighted
+// mean of the rotations that fit them best to each shape (shape_measures.h),
+// averaged around the heaviest shape's like the triangles' angles, with
+// their centroid at that of their linear blend. A rigid motion of the inputs
+// is so reproduced exactly: blending A and R(phi) A with weights 1 - t and t
+// turns A by t phi, where the fit to the linear blend would turn it by the
+// angle of (1 - t) + t e^(i phi). Each vertex takes the weights of the
+// triangle that placed it, and a shape's rotation the mean of its weights
+// over the vertices, so that per-triangle weights are placed alike.
+template <class Ids>
+void Blender::fit_to_inputs(const Frame_weights& f, const Ids& ids) {
+  const Numeric_hierarchy& h = *hierarchy_;
+  const std::size_t n = h.shape_count(), count = ids.size();
+  std::fill(shape_share_.begin(), shape_share_.end(), 0.0);
+  Rigid_motion m;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vertex_id v = ids[i];
+    m.from.x += state_[2 * v], m.from.y += state_[2 * v + 1];
+    const std::size_t k = vertex_slot_[v];
+    const double* w = f.shape + (k / 2 * f.pair_stride) * 2 + k % 2;
+    for (std::size_t s = 0; s < n; ++s) {
+      const Point_2d& p = h.points(s)[v];
+      m.to.x += w[2 * s] * p.x;
+      m.to.y += w[2 * s] * p.y;
+      shape_share_[s] += w[2 * s];
+    }
+  }
+  const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
+  const std::size_t heaviest = internal::heaviest_shape(n, shape_share_.data());
+  double reference = 0.0, turn = 0.0, total = 0.0;
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::size_t s = r == 0 ? heaviest : r == heaviest ? 0 : r;  // the heaviest first
+    if (shape_share_[s] == 0.0) continue;
+    const Polygon_2d& shape = h.points(s);
+    const double angle = rigid_fit(count, placed, [&](std::size_t i) { return shape[ids[i]]; }).angle();
+    if (r == 0) reference = angle;
+    turn += shape_share_[s] * internal::wrap_angle(angle - reference);
+    total += shape_share_[s];
+  }
+  const double inverse = 1.0 / static_cast<double>(count), angle = reference + turn / total;
+  m.from = {m.from.x * inverse, m.from.y * inverse};
+  m.to = {m.to.x * inverse, m.to.y * inverse};
+  m.cos = std::cos(angle);
+  m.sin = std::sin(angle);
+  // A reconstruction that left the doubles' range is left as it is, for the
+  // caller to see (and the repair to rebuild from a finite root).
+  if (!std::isfinite(angle) || !std::isfinite(m.from.x + m.from.y) || !std::isfinite(m.to.x + m.to.y)) return;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Point_2d p = m(placed(i));
+    state_[2 * ids[i]] = p.x;
+    state_[2 * ids[i] + 1] = p.y;
+  }
 }
 
 bool Blender::level_is_simple(int level) {

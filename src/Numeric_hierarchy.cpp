@@ -121,6 +121,9 @@ void Numeric_hierarchy::measure_triangles() {
       pair.at_start[lane] = m.at_start;
       pair.at_end[lane] = m.at_end;
       pair.left[lane] = m.apex_left ? ~std::uint64_t(0) : 0;
+      pair.base[lane] = m.base;
+      pair.apex_x[lane] = m.apex_x;
+      pair.apex_y[lane] = m.apex_y;
       base_angle[k * n + s] = m.base_angle;
       const double reference = k == 0 ? 0.0 : base_angle[parent_slot_[k] * n + s];
       pair.angle[lane] = internal::wrap_angle(m.base_angle - reference);

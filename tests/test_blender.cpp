@@ -395,7 +395,10 @@ TEST(Blender, EveryLevelOfAUnitWeightBlendIsThatShapesLevel) {
 // The reconstruction rules one by one on the hand-written pentagon, through the trace.
 TEST(Blender, ReconstructionFollowsThePlacementRules) {
   const Numeric_hierarchy h = pentagon_hierarchy();
-  Blender blender(h);
+  // The paper's placement leaves the output where the reconstruction put it.
+  Blender_options paper_placement;
+  paper_placement.placement = Placement::paper;
+  Blender blender(h, paper_placement);
   const Triangle_weights w = Triangle_weights::uniform(h, {0.5, 0.5}, 0.5);
   const Level_polygon level1 = blender.blend_level(w, 1);  // positions before level 1 is placed
   Blend_trace trace;
@@ -472,6 +475,82 @@ TEST(Blender, RigidMotionIsReproducedUpToTranslation) {
       EXPECT_LE(d, tolerance) << degrees << " degrees, t = " << t;
     }
   }
+}
+
+// The default placement turns the blend by the weighted mean of its best
+// rotations onto the inputs and puts its centroid at the linear blend's: a
+// rotating shape is placed exactly where the rotation about the centroid
+// path puts it, and the paper's placement differs from it by a rigid motion.
+TEST(Blender, FitPlacementPutsARotatingShapeOnTheCentroidPath) {
+  const Polygon_2d shape = star(64);
+  const double tolerance = 1e-9 * diameter(shape);
+  Blender_options paper_placement;
+  paper_placement.placement = Placement::paper;
+  for (int degrees : {30, 100, 170}) {
+    const double angle = degrees * pi / 180;
+    const Polygon_2d moved = transformed(shape, angle, 1.0, {3.5, -2.25});
+    const Numeric_hierarchy h = alternating_hierarchy({shape, moved});
+    Blender blender(h), paper(h, paper_placement);
+    for (double t : {0.0, 0.3, 0.5, 0.9, 1.0}) {
+      const Polygon_2d& out = blender.blend({1 - t, t});
+      const Polygon_2d turned = transformed(shape, t * angle, 1.0, {});
+      const Point_2d mean = centroid(linear_blend(h, {1 - t, t})), c = centroid(turned);
+      Polygon_2d expected;
+      for (const Point_2d& p : turned) expected.push_back({p.x - c.x + mean.x, p.y - c.y + mean.y});
+      EXPECT_LE(max_distance(out, expected), tolerance) << degrees << " degrees, t = " << t;
+      const Polygon_2d& unplaced = paper.blend({1 - t, t});
+      const Rigid_motion m = rigid_fit(unplaced, out);
+      Polygon_2d moved_back;
+      for (const Point_2d& p : unplaced) moved_back.push_back(m(p));
+      EXPECT_LE(max_distance(moved_back, out), tolerance) << "a rigid motion apart";
+    }
+  }
+}
+
+// The frame blend averages the base and the apex's coordinates in the base's
+// frame: the blend of two triangles is the linear blend of the triangles laid
+// in their frames, so it keeps a weighted mean area, and an apex that crosses
+// its base line moves straight and continuously (no side groups).
+TEST(TriangleBlend, FrameBlendIsLinearInTheBaseFrame) {
+  const Point_2d u{-1, 0}, w{1, 0};
+  const Point_2d apexes[] = {{0.4, 1.5}, {0.4, -1.5}, {-2.5, 1e-12}, {3.0, 0.25}};
+  for (const Point_2d& a : apexes)
+    for (const Point_2d& b : apexes) {
+      const internal::Triangle_measure ma = internal::measure_triangle(u, a, w);
+      // The second triangle turned by 1 radian and twice as large.
+      const Polygon_2d moved = transformed({u, b, w}, 1.0, 2.0, {0.5, -3});
+      const internal::Triangle_measure mb = internal::measure_triangle(moved[0], moved[1], moved[2]);
+      EXPECT_NEAR(ma.apex_x, a.x, 1e-15);
+      EXPECT_NEAR(ma.apex_y, a.y, 1e-15);
+      EXPECT_NEAR(mb.apex_x, 2 * b.x, 1e-14);
+      EXPECT_NEAR(mb.apex_y, 2 * b.y, 1e-14);
+      for (double t : {0.0, 0.25, 0.5, 1.0}) {
+        const internal::Frame_sample<double> samples[] = {{1 - t, ma.base, ma.apex_x, ma.apex_y, 0.0},
+                                                          {t, mb.base, mb.apex_x, mb.apex_y, 1.0}};
+        const internal::Blended_triangle out =
+            internal::blend_frame_samples(std::size_t{2}, [&](std::size_t s) { return samples[s]; }, 0.0);
+        EXPECT_NEAR(out.shape.base, 2 * (1 - t) + 4 * t, 1e-14);
+        EXPECT_NEAR(out.shape.apex.x, (1 - t) * a.x + t * 2 * b.x, 1e-14);
+        EXPECT_NEAR(out.shape.apex.y, (1 - t) * a.y + t * 2 * b.y, 1e-14);
+        EXPECT_NEAR(out.angle, t, 1e-15);
+      }
+    }
+}
+
+TEST(ShapeMeasures, RigidFitRecoversARigidMotionAndMeasuresTurning) {
+  const Polygon_2d shape = star(40);
+  for (double angle : {0.0, 0.7, -2.9, pi}) {
+    const Polygon_2d moved = transformed(shape, angle, 1.0, {5, -3});
+    const Rigid_motion m = rigid_fit(shape, moved);
+    EXPECT_NEAR(std::remainder(m.angle() - angle, 2 * pi), 0.0, 1e-12);
+    for (std::size_t i = 0; i < shape.size(); ++i) EXPECT_LE(distance(m(shape[i]), moved[i]), 1e-12);
+  }
+  const Polygon_2d square = {{0, 0}, {2, 0}, {2, 1}, {0, 1}};
+  EXPECT_NEAR(absolute_turning(square), 2 * pi, 1e-15);
+  EXPECT_GT(absolute_turning(shape), 2 * pi + 1);  // a star turns back and forth
+  EXPECT_DOUBLE_EQ(bounding_box_diagonal(square), std::sqrt(5.0));
+  EXPECT_DOUBLE_EQ(signed_area(square), 2.0);
+  EXPECT_THROW(rigid_fit(square, shape), Invalid_input);
 }
 
 TEST(Blender, LinearBlendShrinksARotatingShapeTheHierarchicalOneDoesNot) {

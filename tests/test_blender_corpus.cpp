@@ -6,6 +6,9 @@
 #include <polyblend/Blender.h>
 #include <polyblend/Compatible_hierarchy_2.h>
 #include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/io/svg_path.h>
+#include <polyblend/io/wkt.h>
+#include <polyblend/resample.h>
 
 #include <gtest/gtest.h>
 
@@ -83,25 +86,35 @@ Polygon_2d arm(double elbow_angle) {
   return out;
 }
 
+// Both triangle blends keep the forearm and bend it halfway; the linear
+// blend shortens it. The frame blend averages the apex coordinates, so a leg
+// that turns against its base shortens by the cosine of half the turn: on
+// this arm the forearm comes out 1.0% short (9.900 of 10), the paper's blend
+// keeps it to 0.2%.
 TEST(ArticulatedMotion, ForearmKeepsItsLengthAndBendsHalfway) {
   const double bend = 150 * pi / 180;
   const Polygon_2d straight = arm(0), bent = arm(bend);
   ASSERT_EQ(straight.size(), 82u);
   const Numeric_hierarchy h = numeric_hierarchy({straight, bent});
-  const Polygon_2d hierarchical = blend(h, {0.5, 0.5});
   const Polygon_2d linear = linear_blend(h, {0.5, 0.5});
-
   const auto forearm = [](const Polygon_2d& p) { return distance(p[hand_top], p[pivot_index]); };
   const auto elbow_angle = [](const Polygon_2d& p) {
     const Point_2d upper{p[pivot_index].x - p[shoulder_top].x, p[pivot_index].y - p[shoulder_top].y};
     const Point_2d fore{p[hand_top].x - p[pivot_index].x, p[hand_top].y - p[pivot_index].y};
     return std::atan2(upper.x * fore.y - upper.y * fore.x, upper.x * fore.x + upper.y * fore.y);
   };
-  std::printf("[ info     ] arm at t = 0.5: forearm %.3f (hierarchical), %.3f (linear), of 10; "
-              "bend %.1f degrees (hierarchical)\n",
-              forearm(hierarchical), forearm(linear), elbow_angle(hierarchical) * 180 / pi);
-  EXPECT_NEAR(forearm(hierarchical), 10.0, 0.1);
-  EXPECT_NEAR(elbow_angle(hierarchical), bend / 2, 7.5 * pi / 180);
+  const std::pair<Triangle_blend, double> cases[] = {{Triangle_blend::frame, 0.101}, {Triangle_blend::paper, 0.1}};
+  for (const auto& [kind, tolerance] : cases) {
+    Blender_options options;
+    options.triangle_blend = kind;
+    const Polygon_2d hierarchical = blend(h, {0.5, 0.5}, false, options);
+    std::printf("[ info     ] arm at t = 0.5, %s blend: forearm %.3f (hierarchical), %.3f (linear), of 10; "
+                "bend %.1f degrees (hierarchical)\n",
+                kind == Triangle_blend::frame ? "frame" : "paper", forearm(hierarchical), forearm(linear),
+                elbow_angle(hierarchical) * 180 / pi);
+    EXPECT_NEAR(forearm(hierarchical), 10.0, tolerance);
+    EXPECT_NEAR(elbow_angle(hierarchical), bend / 2, 5 * pi / 180);
+  }
   EXPECT_LT(forearm(linear), 9.0);
 }
 
@@ -129,6 +142,58 @@ TEST(CorpusRigidMotion, RotatedCopiesBlendToTheIntermediateRotation) {
       std::printf("[ info     ] bird rotated by 90 degrees, t = 0.5: linear blend keeps %.1f%% of the area\n",
                   100 * signed_area(linear_blend(h, {0.5, 0.5})) / signed_area(shape));
     EXPECT_LT(signed_area(linear_blend(h, {0.5, 0.5})), 0.995 * signed_area(shape));
+  }
+}
+
+// ---- the orientation of the blend ---------------------------------------------------
+
+// An upright heart and an upright star blend into an upright shape. With the
+// paper's placement the root triangle's base edge alone turns the whole
+// blend; the default placement keeps it to the inputs' orientation.
+TEST(BlendOrientation, HeartAndStarBlendUpright) {
+  const std::string shapes = std::string(POLYBLEND_TEST_DATA_DIR) + "/../../examples/shapes/";
+  const std::vector<Polygon_2d> outlines =
+      corresponding_outlines({read_svg_file(shapes + "heart.svg"), read_wkt_polygon(shapes + "star.wkt")}, 120);
+  const Numeric_hierarchy h = numeric_hierarchy(outlines);
+  Blender_options paper;
+  paper.placement = Placement::paper;
+  paper.triangle_blend = Triangle_blend::paper;
+  for (double t : {0.25, 0.5, 0.75}) {
+    const std::vector<double> w = {1 - t, t};
+    const Polygon_2d linear = linear_blend(h, w);
+    const double turned = std::abs(rigid_fit(blend(h, w), linear).angle()) * 180 / pi;
+    const double turned_paper = std::abs(rigid_fit(blend(h, w, false, paper), linear).angle()) * 180 / pi;
+    std::printf("[ info     ] heart and star at t = %.2f: turned %.2f degrees from the linear blend (paper: %.2f)\n",
+                t, turned, turned_paper);
+    EXPECT_LE(turned, 2.0) << "t = " << t;
+  }
+}
+
+// The default blend keeps the area where the paper's swells it: over a morph
+// through each small corpus set, the mean area drift from the weighted mean
+// of the input areas.
+TEST(BlendArea, DefaultBlendKeepsTheAreaOfTheSmallCorpusSets) {
+  Blender_options paper;
+  paper.triangle_blend = Triangle_blend::paper;
+  for (const std::string& set : polyblend_test::corpus_sets()) {
+    const Numeric_hierarchy& h = corpus_hierarchy(set);
+    if (h.input_vertex_count() > 500) continue;
+    std::vector<double> areas;
+    for (std::size_t s = 0; s < h.shape_count(); ++s) areas.push_back(signed_area(input_points(h, s)));
+    Blender frame(h), edge_lengths(h, paper);
+    double drift = 0, drift_paper = 0;
+    constexpr std::size_t frames = 21;
+    for (std::size_t k = 0; k < frames; ++k) {
+      const std::vector<double> w = morph_through_shapes(h.shape_count(), k, frames);
+      double mean = 0;
+      for (std::size_t s = 0; s < w.size(); ++s) mean += w[s] * areas[s];
+      drift += std::abs(signed_area(frame.blend(w)) / mean - 1) / frames;
+      drift_paper += std::abs(signed_area(edge_lengths.blend(w)) / mean - 1) / frames;
+    }
+    std::printf("[ info     ] %s: mean area drift %.2f%% (paper's blend %.2f%%)\n", set.c_str(), 100 * drift,
+                100 * drift_paper);
+    EXPECT_LE(drift, 0.03) << set;
+    EXPECT_LT(drift, drift_paper) << set;
   }
 }
 

@@ -12,6 +12,7 @@
 #include <polyblend/Numeric_hierarchy.h>
 #include <polyblend/Point_2d.h>
 #include <polyblend/internal/Simplicity_sweep.h>
+#include <polyblend/shape_measures.h>
 
 #include <array>
 #include <cstddef>
@@ -49,9 +50,10 @@ struct Placed_triangle {
   double alpha = 1.0;         ///< the scale factor of paper Eq. 2 (the root: 1)
 };
 
-/// The placements of one frame, in reconstruction order (root first). For
-/// tests and diagnostics: a traced frame may allocate, an untraced one runs
-/// code compiled without the recording.
+/// The placements of one frame, in reconstruction order (root first), before
+/// a repair and the final Placement move them. For tests and diagnostics: a
+/// traced frame may allocate, an untraced one runs code compiled without the
+/// recording.
 struct Blend_trace {
   std::vector<Placed_triangle> triangles;  ///< in reconstruction order
 };
@@ -64,12 +66,43 @@ struct Level_polygon {
   Polygon_2d points;            ///< the blended position of each id
 };
 
+/// How each triangle of the blend is made from its shapes' triangles
+/// (doc/blending.md, The triangle blend).
+enum class Triangle_blend {
+  /// Weighted means of the base length and of the apex's coordinates along
+  /// and across the base (the default): linear in the apex, so areas keep,
+  /// and continuous where an apex crosses its base line.
+  frame,
+  /// Paper 6.2: weighted means of the edge lengths within the two groups of
+  /// triangles whose apex is left or right of the base, the groups mixed in
+  /// the base's frame.
+  paper,
+};
+
+/// Where the blended polygon is put (doc/blending.md, Placement).
+enum class Placement {
+  /// A rotation and translation (no scaling, no reflection) of the
+  /// reconstructed polygon (the default): turned by the weighted mean of the
+  /// rotations that fit it best, in least squares over its vertices, to each
+  /// input shape, its centroid at that of the linear blend of the same
+  /// weights. The blend keeps the orientation and position of its inputs,
+  /// and a rigid motion of the inputs is reproduced exactly.
+  fit_to_inputs,
+  /// Paper 6.3: the root's base midpoint at the weighted mean of the shapes',
+  /// the root turned by its blended angle.
+  paper,
+};
+
 /// Optional settings of a Blender.
 struct Blender_options {
   /// Self-intersection repair (paper 7.2, doc/blending.md): when a frame's
   /// output is not simple, the frame is reconstructed again with every level
   /// kept simple. A frame whose output is simple is returned unchanged.
   bool repair = false;
+  /// How the triangles are blended.
+  Triangle_blend triangle_blend = Triangle_blend::frame;
+  /// Where the blended polygon is put.
+  Placement placement = Placement::fit_to_inputs;
 };
 
 /// What the self-intersection repair did in the last frame. The counts sum
@@ -90,20 +123,24 @@ struct Repair_report {
   double pull_toward_heaviest_shape = 0;
   /// How many vertices, around the edges that met, were pulled so.
   std::size_t vertices_pulled_toward_heaviest_shape = 0;
+  /// The output was put in place by the Placement. false when the repaired
+  /// polygon, moved so in doubles, was not simple (its rounding made close
+  /// edges meet): it is then where the paper's placement puts it.
+  bool placed = true;
 };
 
 /// Blends the shapes of a Numeric_hierarchy, which must outlive the Blender.
 ///
-/// Every triangle is blended from its shapes (edge lengths within each side
-/// group, the two side groups mixed in a local frame, relative angles
-/// averaged around the heaviest shape); the root is placed at the weighted
-/// mean of the shapes' root base midpoints; then, level by level from the
-/// root down, each triangle is scaled by paper Eq. 2, turned to its parent's
-/// placed base direction plus its blended relative angle, centred on the
-/// current edge between its base vertices, its apex gives the detail vertex
-/// and each base vertex becomes the mean of its current position and its
-/// placed positions at this level. Rigid motions are reproduced up to
-/// translation.
+/// Every triangle is blended from its shapes in the frame of its base
+/// (Triangle_blend), its relative angle averaged around the heaviest
+/// shape's; the root is placed at the weighted mean of the shapes' root base
+/// midpoints; then, level by level from the root down, each triangle is
+/// scaled by paper Eq. 2, turned to its parent's placed base direction plus
+/// its blended relative angle, centred on the current edge between its base
+/// vertices, its apex gives the detail vertex and each base vertex becomes
+/// the mean of its current position and its placed positions at this level.
+/// Last, the polygon is put in place (Placement). Rigid motions are
+/// reproduced exactly.
 class Blender {
  public:
   /// Sets up the buffers and the per-level bookkeeping for `hierarchy`.
@@ -183,6 +220,11 @@ class Blender {
   bool level_is_simple(int level);
   template <class Count>
   void blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
+  template <Triangle_blend kind, class Count>
+  void blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
+  void place_polygon(const Frame_weights& f, int stop_level);
+  template <class Ids>
+  void fit_to_inputs(const Frame_weights& f, const Ids& ids);
   void turn_block(std::size_t first, std::size_t size);
   void place_root(const Frame_weights& f, Blend_trace* trace);
   template <bool traced, bool in_slot_order>
@@ -198,6 +240,11 @@ class Blender {
   internal::Simplicity_sweep sweep_;
   std::vector<Point_2d> level_points_;  // a level polygon for the sweep
   std::vector<Step> steps_;  // per slot, a padding slot included
+  // Per vertex id: the slot of the triangle whose weights its linear blend
+  // takes, the one that places it (the root's for the root's base).
+  std::vector<std::uint32_t> vertex_slot_;
+  std::vector<double> shape_share_;  // per shape, its weight summed over the placed vertices
+  std::vector<double> unplaced_;  // a repaired frame's state_ before its placement
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
   // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,

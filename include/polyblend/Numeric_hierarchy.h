@@ -20,7 +20,8 @@ class Blender;
 
 /// The topology of a compatible hierarchy, the points of its n >= 1 shapes in
 /// doubles, and for every triangle and shape: base length b, legs p (u to v)
-/// and q (w to v), the side of the apex and the relative angle of the base.
+/// and q (w to v), the apex in the frame of the base, the side of the apex
+/// and the relative angle of the base.
 ///
 /// Triangles are stored flat in reconstruction order, the root first and then
 /// the levels from the top down to level 1 (within a level, latest removal
@@ -63,6 +64,11 @@ class Numeric_hierarchy {
   double leg_p(std::size_t t, std::size_t s) const;
   /// Length of the leg from w to the detail vertex v.
   double leg_q(std::size_t t, std::size_t s) const;
+  /// The detail vertex's coordinate along u -> w, from the base's midpoint.
+  double apex_along(std::size_t t, std::size_t s) const { return record(t, s).apex_x[lane(t)]; }
+  /// The detail vertex's coordinate across u -> w, from the base's midpoint,
+  /// positive to the left.
+  double apex_across(std::size_t t, std::size_t s) const { return record(t, s).apex_y[lane(t)]; }
   /// Whether the detail vertex lies left of u -> w (collinear counts as left).
   bool apex_left(std::size_t t, std::size_t s) const { return record(t, s).left[lane(t)] != 0; }
   /// The angle of the base edge minus that of the parent's base edge (root:
@@ -75,16 +81,20 @@ class Numeric_hierarchy {
   friend class Blender;
 
   // One shape's triangles in the slots 2p and 2p + 1, each field as
-  // {slot 2p, slot 2p + 1}: the excesses (internal/blend_triangle.h), all
-  // bits set if the apex is left of the base (or on its line) and none if
-  // right, and the relative angle. A padding slot after an odd last slot
-  // holds zeros.
-  struct alignas(16) Slot_pair {
+  // {slot 2p, slot 2p + 1}: the relative angle; the base length and the
+  // apex coordinates of the frame blend; the excesses of the paper's blend
+  // (internal/blend_triangle.h) and all bits set if the apex is left of the
+  // base (or on its line), none if right. The frame blend reads the first
+  // cache line only. A padding slot after an odd last slot holds zeros.
+  struct alignas(64) Slot_pair {
+    double angle[2] = {0.0, 0.0};
+    double base[2] = {0.0, 0.0};
+    double apex_x[2] = {0.0, 0.0};
+    double apex_y[2] = {0.0, 0.0};
     double at_apex[2] = {0.0, 0.0};
     double at_start[2] = {0.0, 0.0};
     double at_end[2] = {0.0, 0.0};
     std::uint64_t left[2] = {0, 0};
-    double angle[2] = {0.0, 0.0};
   };
 
   // The record of topology triangle t and shape s, and t's side of it.

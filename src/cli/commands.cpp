@@ -244,6 +244,10 @@ bool report_repair(const Repair_report& r, const std::string& what) {
     std::cerr << "polyblend: note: " << what << ": " << r.vertices_pulled_toward_heaviest_shape
               << " vertices of the output were pulled " << percent(r.pull_toward_heaviest_shape)
               << " toward the heaviest shape to make it simple\n";
+  if (!r.placed)
+    std::cerr << "polyblend: note: " << what
+              << ": moved into place, the repaired blend touched itself in doubles; it is left where the paper's "
+                 "placement puts it\n";
   if (r.simple) return true;
   std::cerr << "polyblend: warning: " << what
             << " is not simple after repair (doc/blending.md, Self-intersection repair)\n";
@@ -270,7 +274,7 @@ struct Blend_command {
   std::string hierarchy;
   std::vector<double> weights;
   bool scale = false;
-  bool repair = false;
+  Blend_flags blending;
   std::string method = "hierarchical";
   std::string output;
   Construction_flags construction;
@@ -299,7 +303,7 @@ struct Blend_command {
   int run_spec() const {
     if (!inputs.empty() || !hierarchy.empty() || !weights.empty())
       throw CLI::ValidationError("--spec", "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
-    Spec_session session(spec, construction, repair);
+    Spec_session session(spec, construction, blending.options);
     write_polygon(output, session.frame(t), session.inputs());
     pictures.write(session, t);
     return report_repair(session.repair_report(), "the blend") ? success : failure;
@@ -312,9 +316,10 @@ struct Blend_command {
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
     std::vector<double> w = weights;
     if (w.empty()) w.assign(h.shape_count(), 1.0);
-    if (repair && method == "linear") throw CLI::ValidationError("--repair", "repair works on hierarchical blends only");
+    if (blending.options.repair && method == "linear")
+      throw CLI::ValidationError("--repair", "repair works on hierarchical blends only");
     Polygon_2d blended;
-    Blender blender(h, Blender_options{repair});
+    Blender blender(h, blending.options);
     try {
       blended = method == "linear" ? linear_blend(h, w) : blender.blend(w, scale);
     } catch (const Invalid_input& e) {
@@ -338,7 +343,7 @@ void add_blend(CLI::App& app, int& exit_code) {
   cmd->pictures.add_to(sub);
   sub->add_option("-w,--weights", cmd->weights, "One weight per shape, e.g. 0.5,0.3,0.2 (default: equal)")->delimiter(',');
   sub->add_flag("--scale", cmd->scale, "Scale every triangle to its current edge (paper Eq. 2 with w_s = 1)");
-  sub->add_flag("--repair", cmd->repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
+  cmd->blending.add_to(sub);
   sub->add_option("--method", cmd->method, "hierarchical (default) or linear (weighted vertex average)")
       ->check(CLI::IsMember({"hierarchical", "linear"}));
   sub->add_option("-o,--output", cmd->output, "Output: .poly, .wkt or .svg (the inputs faint, the blend bold)")->required();
@@ -377,12 +382,12 @@ struct Morph_command {
   std::string output;
   std::size_t strip = 0;
   std::size_t frames = 0;
-  bool repair = false;
+  Blend_flags blending;
   Picture_flags pictures;
   Construction_flags construction;
 
   int run() const {
-    Spec_session session(spec_path, construction, repair);
+    Spec_session session(spec_path, construction, blending.options);
     const std::string target = output.empty() ? session.spec().output : output;
     if (target.empty()) throw CLI::ValidationError("--output", "give -o (the spec names no output)");
     std::size_t count = strip ? strip : frames ? frames : session.spec().frames;
@@ -445,7 +450,7 @@ void add_morph(CLI::App& app, int& exit_code) {
   const CLI::Range frame_count(std::size_t{1}, max_frames);
   sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(frame_count);
   sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(frame_count);
-  sub->add_flag("--repair", cmd->repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
+  cmd->blending.add_to(sub);
   cmd->pictures.add_to(sub);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });

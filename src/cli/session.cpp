@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <unistd.h>
 
 namespace polyblend::cli {
@@ -25,6 +26,19 @@ void Construction_flags::add_to(CLI::App* sub) {
   // The check refuses a negative count, which the conversion would wrap around.
   sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)")
       ->check(CLI::NonNegativeNumber);
+}
+
+void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
+  const std::map<std::string, Triangle_blend> blends = {{"frame", Triangle_blend::frame}, {"paper", Triangle_blend::paper}};
+  const std::map<std::string, Placement> placements = {{"fit", Placement::fit_to_inputs}, {"paper", Placement::paper}};
+  sub->add_option("--triangle-blend", options.triangle_blend,
+                  "frame (default: base length and apex coordinates averaged) or paper (edge lengths, paper 6.2)")
+      ->transform(CLI::CheckedTransformer(blends));
+  sub->add_option("--placement", options.placement,
+                  "fit (default: the mean of the rigid fits to the inputs) or paper (the root's blended place)")
+      ->transform(CLI::CheckedTransformer(placements));
+  if (with_repair)
+    sub->add_flag("--repair", options.repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
 }
 
 Compatible_hierarchy_options Construction_flags::options() const {
@@ -52,11 +66,21 @@ std::string group_colour(const Blend_spec& spec, std::size_t g) {
   return spec.groups[g].colour.empty() ? palette[g % 8] : spec.groups[g].colour;
 }
 
-Spec_session::Spec_session(const std::string& spec_path, const Construction_flags& construction, bool repair)
-    : Spec_session(read_blend_spec(spec_path), {}, construction, repair) {}
+namespace {
+
+Blender_options with_repair(Blender_options options, bool repair) {
+  options.repair = repair;
+  return options;
+}
+
+}  // namespace
+
+Spec_session::Spec_session(const std::string& spec_path, const Construction_flags& construction,
+                           const Blender_options& options)
+    : Spec_session(read_blend_spec(spec_path), {}, construction, options) {}
 
 Spec_session::Spec_session(Blend_spec spec, std::vector<Polygon_2d> inputs, const Construction_flags& construction,
-                           bool repair)
+                           const Blender_options& options)
     : spec_(std::move(spec)),
       inputs_(inputs.empty() ? read_shapes(spec_.shapes) : std::move(inputs)),
       hierarchy_(make_numeric_hierarchy(build<Epick_hierarchy_traits>(spec_.shapes, inputs_, construction))),
@@ -64,13 +88,14 @@ Spec_session::Spec_session(Blend_spec spec, std::vector<Polygon_2d> inputs, cons
       tracks_(weight_tracks(spec_)),
       group_rows_(spec_.groups.size(), std::vector<double>(inputs_.size())),
       group_weights_(spec_.groups.size(), inputs_.size()),
-      blender_(hierarchy_) {
+      blender_(hierarchy_, with_repair(options, false)),
+      options_(with_repair(options, true)) {
   for (const Blend_spec_group& g : spec_.groups) field_scaling_.push_back(g.scaling);
-  set_repair(repair);
+  set_repair(options.repair);
 }
 
 void Spec_session::set_repair(bool repair) {
-  if (repair && !repairing_blender_) repairing_blender_ = std::make_unique<Blender>(hierarchy_, Blender_options{true});
+  if (repair && !repairing_blender_) repairing_blender_ = std::make_unique<Blender>(hierarchy_, options_);
   repair_ = repair;
 }
 

@@ -50,6 +50,14 @@ struct Construction_flags {
 };
 
 /// Builds the compatible hierarchies of `shapes`; errors name the files `paths`.
+/// The blend's settings on the command line: --triangle-blend, --placement
+/// and, where the command offers it, --repair.
+struct Blend_flags {
+  Blender_options options;
+
+  void add_to(CLI::App* sub, bool with_repair = true);
+};
+
 template <class Traits>
 Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, const std::vector<Polygon_2d>& shapes,
                                      const Construction_flags& flags) {
@@ -75,10 +83,10 @@ class Spec_session {
  public:
   /// Reads the spec file and its shapes, and builds the hierarchy; frames
   /// are repaired when `repair` is set (see `set_repair`).
-  Spec_session(const std::string& spec_path, const Construction_flags& construction, bool repair = false);
+  Spec_session(const std::string& spec_path, const Construction_flags& construction, const Blender_options& options = {});
   /// A spec made in memory (see `validate_against`) and its shapes, read.
   Spec_session(Blend_spec spec, std::vector<Polygon_2d> inputs, const Construction_flags& construction,
-               bool repair = false);
+               const Blender_options& options = {});
   Spec_session(const Spec_session&) = delete;
   Spec_session& operator=(const Spec_session&) = delete;
 
@@ -129,6 +137,7 @@ class Spec_session {
   Triangle_weights triangle_weights_;
   Blender blender_;
   std::unique_ptr<Blender> repairing_blender_;  // made on the first repaired frame
+  Blender_options options_;  // of the repairing blender; blender_ has the same without repair
   bool repair_ = false;
 };
 

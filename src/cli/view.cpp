@@ -20,14 +20,15 @@ struct View_command {
   int port = 0;
   bool open = false;
   Construction_flags construction;
+  Blend_flags blending;
 
   bool is_spec() const { return inputs.size() == 1 && inputs[0].size() > 5 && inputs[0].substr(inputs[0].size() - 5) == ".json"; }
 
   std::unique_ptr<Spec_session> session() const {
-    if (is_spec()) return std::make_unique<Spec_session>(inputs[0], construction);
+    if (is_spec()) return std::make_unique<Spec_session>(inputs[0], construction, blending.options);
     std::vector<Polygon_2d> shapes = read_shapes(inputs);
     Blend_spec spec = uniform_spec(inputs, shapes.front().size());
-    return std::make_unique<Spec_session>(std::move(spec), std::move(shapes), construction);
+    return std::make_unique<Spec_session>(std::move(spec), std::move(shapes), construction, blending.options);
   }
 
   // The system's browser, if there is one; the URL is printed either way.
@@ -61,6 +62,7 @@ void add_view(CLI::App& app, int& exit_code) {
   sub->add_option("inputs", cmd->inputs, "A spec (.json) or the shapes (.poly, .wkt, .svg)")->required()->check(CLI::ExistingFile);
   sub->add_option("--port", cmd->port, "The port on 127.0.0.1 (default: a free one)")->check(CLI::Range(0, 65535));
   sub->add_flag("--open", cmd->open, "Also open the page in the system's browser");
+  cmd->blending.add_to(sub, false);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
 }

@@ -1,7 +1,14 @@
-// polyblend internal: one triangle of the blend (paper 6.2) in its
-// local frame, and the measurements of a shape's triangle it starts from.
+// polyblend internal: one triangle of the blend in its local frame, and the
+// measurements of a shape's triangle it starts from. Two blends share the
+// frame: the base runs from (-base/2, 0) to (base/2, 0).
 //
-// A triangle (u, v, w) with base u -> w is kept as its three triangle
+// The frame blend (the default, doc/blending.md) averages the base length
+// and the apex's coordinates along and across the base. It is linear in the
+// apex, so it keeps areas where the paper's blend swells them, and the
+// signed coordinate across the base needs no side groups: an apex that
+// crosses the base line moves the blend continuously.
+//
+// The paper's blend (6.2) averages edge lengths. A triangle (u, v, w) with base u -> w is kept as its three triangle
 // inequality excesses rather than as its side lengths b, p, q:
 //   at_apex  = p + q - b   (the corner at the detail vertex v)
 //   at_start = b + p - q   (the corner at u)
@@ -59,13 +66,16 @@ inline double corner_excess(const Point_2d& a, const Point_2d& c, double la, dou
   return 2 * cross * cross / ((la * lc - dot) * perimeter);
 }
 
-/// One shape's triangle (u, v, w) as the blend uses it.
+/// One shape's triangle (u, v, w) as the blends use it.
 struct Triangle_measure {
   double at_apex = 0.0;   ///< p + q - b
   double at_start = 0.0;  ///< b + p - q
   double at_end = 0.0;    ///< b + q - p
   bool apex_left = true;  ///< v left of u -> w, or on its line
   double base_angle = 0.0;  ///< direction of u -> w, in [-pi, pi]
+  double base = 0.0;      ///< b = |w - u|
+  double apex_x = 0.0;    ///< v - (u + w) / 2 along u -> w
+  double apex_y = 0.0;    ///< v - (u + w) / 2 across u -> w, positive to the left
 };
 
 /// Measures the triangle with base u -> w and apex (detail vertex) v.
@@ -81,6 +91,12 @@ inline Triangle_measure measure_triangle(const Point_2d& u, const Point_2d& v, c
   m.at_end = corner_excess(wu, wv, b, q, perimeter);
   m.apex_left = uw.x * uv.y - uw.y * uv.x >= 0;
   m.base_angle = std::atan2(uw.y, uw.x);
+  m.base = b;
+  // From the midpoint, not from u: the frame's origin, and half the
+  // cancellation when the apex is near it.
+  const Point_2d mv{v.x - 0.5 * (u.x + w.x), v.y - 0.5 * (u.y + w.y)};
+  m.apex_x = b > 0 ? (mv.x * uw.x + mv.y * uw.y) / b : 0.0;
+  m.apex_y = b > 0 ? (uw.x * mv.y - uw.y * mv.x) / b : 0.0;
   return m;
 }
 
@@ -150,6 +166,14 @@ struct Shape_sample {
   V at_apex, at_start, at_end, angle;
 };
 
+/// The data of one shape's triangle for the frame blend: its normalised
+/// weight, base length, apex coordinates and relative angle.
+template <class V>
+struct Frame_sample {
+  V weight;
+  V base, apex_x, apex_y, angle;
+};
+
 /// A blended triangle and its blended relative angle.
 template <class V>
 struct Blended {
@@ -201,6 +225,28 @@ inline Blended<V> blend_samples(Count n, const Sample& sample, V ref_angle) {
     sum.turn += t.turn;
   }
   return {mix_sides(sum.left, sum.right), ref_angle + sum.turn};
+}
+
+/// The angle phi_ref + sum_s w_s wrap(phi_s - phi_ref) of `blend_samples`,
+/// for the frame blend: base length and apex coordinates are weighted means.
+template <bool wrap = true, class V, class Count, class Sample>
+inline Blended<V> blend_frame_samples(Count n, const Sample& sample, V ref_angle) {
+  const auto turn = [&](const Frame_sample<V>& x) {
+    const V difference = x.angle - ref_angle;
+    if constexpr (wrap) return x.weight * wrap_angle(difference);
+    return x.weight * difference;
+  };
+  const Frame_sample<V> first = sample(0);
+  Blended<V> sum{{first.weight * first.base, {first.weight * first.apex_x, first.weight * first.apex_y}}, turn(first)};
+  for (std::size_t s = 1; s < n; ++s) {
+    const Frame_sample<V> x = sample(s);
+    sum.shape.base += x.weight * x.base;
+    sum.shape.apex.x += x.weight * x.apex_x;
+    sum.shape.apex.y += x.weight * x.apex_y;
+    sum.angle += turn(x);
+  }
+  sum.angle += ref_angle;
+  return sum;
 }
 
 /// The per-shape data of one triangle, one entry per shape in each array.
