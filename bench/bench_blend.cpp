@@ -4,6 +4,7 @@
 //   namespace polyblend { namespace bench {
 //   void blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   void blend_frame_scaled(benchmark::State&, const Numeric_hierarchy&);
+//   void blend_frame_paper(benchmark::State&, const Numeric_hierarchy&);
 //   void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
 //   void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
@@ -60,6 +61,15 @@ void run_blend_frames(benchmark::State& state, const Numeric_hierarchy& h, bool 
 /// One hierarchical blend frame (uniform weights, no scaling) per iteration.
 void blend_frame(benchmark::State& state, const Numeric_hierarchy& h) {
   run_blend_frames(state, h, false, animation_weights(h.shape_count()));
+}
+
+/// As blend_frame with the paper's triangle blend and placement: the
+/// baseline of the default blend, measured in the same run.
+void blend_frame_paper(benchmark::State& state, const Numeric_hierarchy& h) {
+  Blender_options paper;
+  paper.triangle_blend = Triangle_blend::paper;
+  paper.placement = Placement::paper;
+  run_blend_frames(state, h, false, animation_weights(h.shape_count()), paper);
 }
 
 /// One hierarchical blend frame with full scaling (w_s = 1) per iteration.

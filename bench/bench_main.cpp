@@ -15,6 +15,7 @@ namespace polyblend {
 namespace bench {
 
 void blend_frame(benchmark::State&, const Numeric_hierarchy&);
+void blend_frame_paper(benchmark::State&, const Numeric_hierarchy&);
 void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void morph_frame(benchmark::State&, const Numeric_hierarchy&);
 void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
@@ -66,6 +67,8 @@ void register_corpus_benchmarks() {
     benchmark::RegisterBenchmark(("BM_construct_plain/" + name).c_str(), construct, std::cref(shapes), false)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend_paper/" + name).c_str(), blend_frame_paper, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_linear_blend/" + name).c_str(), linear_blend_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_blend_simple_frames/" + name).c_str(), simple_blend_frame, std::cref(h), false)

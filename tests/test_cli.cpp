@@ -294,6 +294,21 @@ TEST_F(Cli, ShapesAreReadByExtension) {
   EXPECT_EQ(run("check " + write("shape.txt", "4\n")).code, 2);
 }
 
+TEST_F(Cli, BlendCorrespondsShapesOfDifferentVertexCounts) {
+  const std::string star = write("star.wkt", "POLYGON ((0 3, 1 1, 3 1, 1.5 -0.5, 2 -3, 0 -1.5, -2 -3, -1.5 -0.5, -3 1, -1 1, 0 3))");
+  const std::string square = write("square.poly", "4\n-2 -2\n2 -2\n2 2\n-2 2\n");
+  const Outcome r = run("blend " + star + " " + square + " -w 0.5,0.5 -o " + path("out.poly"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "the shapes have 10, 4 vertices; blending corresponding outlines of 10")) << r.output;
+  std::ifstream in(path("out.poly"));
+  std::size_t count = 0;
+  in >> count;
+  EXPECT_EQ(count, 10u);
+  const Outcome same = run("blend " + bird + " " + donkey + " -o " + path("same.poly"));
+  EXPECT_EQ(same.code, 0) << same.output;
+  EXPECT_FALSE(contains(same.output, "corresponding outlines")) << same.output;
+}
+
 TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
   const std::string set = data + "/sets/jet-spider-n300/";
   const std::string shapes = set + "fa-jet-fighter-up.poly " + set + "fa-spider.poly";

@@ -312,7 +312,7 @@ struct Blend_command {
   int run() const {
     if (!spec.empty()) return run_spec();
     if (inputs.empty() && hierarchy.empty()) throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
-    const std::vector<Polygon_2d> shapes = read_shapes(inputs);
+    const std::vector<Polygon_2d> shapes = hierarchy.empty() ? shapes_to_blend(inputs) : read_shapes(inputs);
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
     std::vector<double> w = weights;
     if (w.empty()) w.assign(h.shape_count(), 1.0);
@@ -336,7 +336,10 @@ struct Blend_command {
 void add_blend(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Blend_command>();
   CLI::App* sub = app.add_subcommand("blend", "Blend corresponding shapes with one weight per shape");
-  sub->add_option("shapes", cmd->inputs, "Input shapes (.poly); optional with --hierarchy")->check(CLI::ExistingFile);
+  sub->add_option("shapes", cmd->inputs,
+                  "Input shapes (.poly, .wkt, .svg; of different vertex counts, corresponded by arc length); optional "
+                  "with --hierarchy")
+      ->check(CLI::ExistingFile);
   sub->add_option("--hierarchy", cmd->hierarchy, "Use this hierarchy JSON instead of building one")->check(CLI::ExistingFile);
   sub->add_option("--spec", cmd->spec, "A blend spec (groups, weights, keyframes; doc/weights.md)")->check(CLI::ExistingFile);
   sub->add_option("--t", cmd->t, "With --spec: the time of the frame, in [0, 1] (default 0)")->check(CLI::Range(0.0, 1.0));

@@ -139,7 +139,7 @@ struct Eval_command {
   }
 
   int run() const {
-    const std::vector<Polygon_2d> shapes = read_shapes(inputs);
+    const std::vector<Polygon_2d> shapes = shapes_to_blend(inputs);
     const Numeric_hierarchy h = make_numeric_hierarchy(build<Epick_hierarchy_traits>(inputs, shapes, construction));
     const Inputs in(shapes);
     Blender_options repairing = blending.options;

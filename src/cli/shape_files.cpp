@@ -3,6 +3,10 @@
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>
+#include <polyblend/resample.h>
+
+#include <algorithm>
+#include <iostream>
 
 namespace polyblend::cli {
 
@@ -31,6 +35,21 @@ std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
       throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
   }
   return shapes;
+}
+
+std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths) {
+  std::vector<Polygon_2d> shapes = read_shapes(paths);
+  const auto size_differs = [&](const Polygon_2d& p) { return p.size() != shapes.front().size(); };
+  if (shapes.empty() || std::none_of(shapes.begin(), shapes.end(), size_differs)) return shapes;
+  std::size_t n = 0;
+  std::string counts;
+  for (const Polygon_2d& p : shapes) {
+    n = std::max(n, p.size());
+    counts += (counts.empty() ? "" : ", ") + std::to_string(p.size());
+  }
+  std::cerr << "polyblend: note: the shapes have " << counts << " vertices; blending corresponding outlines of " << n
+            << " vertices each, by arc length (polyblend resample makes them as files)\n";
+  return naming_files(paths, [&] { return corresponding_outlines(shapes, n); });
 }
 
 }  // namespace polyblend::cli

@@ -37,4 +37,14 @@ auto naming_files(const std::vector<std::string>& paths, F&& f) -> decltype(f())
 
 }  // namespace polyblend::cli
 
+namespace polyblend::cli {
+
+/// The shapes of `paths`, ready to blend: as read when they all have one
+/// vertex count; else made into corresponding outlines of the largest count
+/// (corresponding_outlines, starts aligned where the shapes lie), which a
+/// note on standard error says. Throws File_error naming the file.
+std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths);
+
+}  // namespace polyblend::cli
+
 #endif

@@ -26,7 +26,7 @@ struct View_command {
 
   std::unique_ptr<Spec_session> session() const {
     if (is_spec()) return std::make_unique<Spec_session>(inputs[0], construction, blending.options);
-    std::vector<Polygon_2d> shapes = read_shapes(inputs);
+    std::vector<Polygon_2d> shapes = shapes_to_blend(inputs);
     Blend_spec spec = uniform_spec(inputs, shapes.front().size());
     return std::make_unique<Spec_session>(std::move(spec), std::move(shapes), construction, blending.options);
   }
