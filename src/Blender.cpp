@@ -229,11 +229,12 @@ Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& opti
   plan_steps();
   plan_placement_order();
   if (options.repair) unplaced_.reserve(state_.size());
-  if (options.placement == Placement::fit_to_inputs) {
+  if (options.placement != Placement::paper) {
     const Numeric_hierarchy& h = hierarchy;
     vertex_slot_.assign(h.topology().vertex_count(), 0);
     for (std::size_t k = 0; k < h.triangle_count(); ++k) vertex_slot_[h.detail_[k]] = static_cast<std::uint32_t>(k);
     shape_share_.resize(h.shape_count());
+    linear_.resize(h.topology().vertex_count());
   }
 }
 
@@ -591,33 +592,54 @@ void Blender::place_polygon(const Frame_weights& f, int stop_level) {
   }
 }
 
-// Puts the vertices `ids` in place by a rigid motion: turned by the weighted
-// mean of the rotations that fit them best to each shape (shape_measures.h),
-// averaged around the heaviest shape's like the triangles' angles, with
-// their centroid at that of their linear blend. A rigid motion of the inputs
-// is so reproduced exactly: blending A and R(phi) A with weights 1 - t and t
-// turns A by t phi, where the fit to the linear blend would turn it by the
-// angle of (1 - t) + t e^(i phi). Each vertex takes the weights of the
-// triangle that placed it, and a shape's rotation the mean of its weights
-// over the vertices, so that per-triangle weights are placed alike.
+// Puts the vertices `ids` in place by a rigid motion, its centroid at that of
+// their linear blend. Each vertex takes the weights of the triangle that
+// placed it, so that per-triangle weights are placed alike.
 template <class Ids>
 void Blender::fit_to_inputs(const Frame_weights& f, const Ids& ids) {
   const Numeric_hierarchy& h = *hierarchy_;
   const std::size_t n = h.shape_count(), count = ids.size();
   std::fill(shape_share_.begin(), shape_share_.end(), 0.0);
-  Rigid_motion m;
   for (std::size_t i = 0; i < count; ++i) {
     const Vertex_id v = ids[i];
-    m.from.x += state_[2 * v], m.from.y += state_[2 * v + 1];
     const std::size_t k = vertex_slot_[v];
     const double* w = f.shape + (k / 2 * f.pair_stride) * 2 + k % 2;
+    Point_2d q{0, 0};
     for (std::size_t s = 0; s < n; ++s) {
       const Point_2d& p = h.points(s)[v];
-      m.to.x += w[2 * s] * p.x;
-      m.to.y += w[2 * s] * p.y;
+      q.x += w[2 * s] * p.x;
+      q.y += w[2 * s] * p.y;
       shape_share_[s] += w[2 * s];
     }
+    linear_[v] = q;
   }
+  const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
+  Rigid_motion m = rigid_fit(count, placed, [&](std::size_t i) { return linear_[ids[i]]; });
+  if (options_.placement == Placement::fit_to_inputs) {
+    const double angle = mean_rotation_to_inputs(ids);
+    m.cos = std::cos(angle);
+    m.sin = std::sin(angle);
+  }
+  // A reconstruction that left the doubles' range is left as it is, for the
+  // caller to see (and the repair to rebuild from a finite root).
+  if (!std::isfinite(m.cos + m.sin) || !std::isfinite(m.from.x + m.from.y) || !std::isfinite(m.to.x + m.to.y)) return;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Point_2d p = m(placed(i));
+    state_[2 * ids[i]] = p.x;
+    state_[2 * ids[i] + 1] = p.y;
+  }
+}
+
+// The weighted mean of the rotations that fit the vertices `ids` best to
+// each shape, averaged around the heaviest shape's like the triangles'
+// angles, a shape's weight its share of the vertices' weights. It makes a
+// rigid motion of the inputs come out exactly: blending A and R(phi) A with
+// weights 1 - t and t turns A by t phi, where the fit to the linear blend
+// turns it by the angle of (1 - t) + t e^(i phi).
+template <class Ids>
+double Blender::mean_rotation_to_inputs(const Ids& ids) const {
+  const Numeric_hierarchy& h = *hierarchy_;
+  const std::size_t n = h.shape_count(), count = ids.size();
   const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
   const std::size_t heaviest = internal::heaviest_shape(n, shape_share_.data());
   double reference = 0.0, turn = 0.0, total = 0.0;
@@ -630,19 +652,7 @@ void Blender::fit_to_inputs(const Frame_weights& f, const Ids& ids) {
     turn += shape_share_[s] * internal::wrap_angle(angle - reference);
     total += shape_share_[s];
   }
-  const double inverse = 1.0 / static_cast<double>(count), angle = reference + turn / total;
-  m.from = {m.from.x * inverse, m.from.y * inverse};
-  m.to = {m.to.x * inverse, m.to.y * inverse};
-  m.cos = std::cos(angle);
-  m.sin = std::sin(angle);
-  // A reconstruction that left the doubles' range is left as it is, for the
-  // caller to see (and the repair to rebuild from a finite root).
-  if (!std::isfinite(angle) || !std::isfinite(m.from.x + m.from.y) || !std::isfinite(m.to.x + m.to.y)) return;
-  for (std::size_t i = 0; i < count; ++i) {
-    const Point_2d p = m(placed(i));
-    state_[2 * ids[i]] = p.x;
-    state_[2 * ids[i] + 1] = p.y;
-  }
+  return reference + turn / total;
 }
 
 bool Blender::level_is_simple(int level) {

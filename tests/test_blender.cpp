@@ -507,6 +507,29 @@ TEST(Blender, FitPlacementPutsARotatingShapeOnTheCentroidPath) {
   }
 }
 
+// Placement::fit_to_linear puts the blend where it fits the linear blend
+// best: no rotation is left between them, and it is the default placement
+// moved rigidly.
+TEST(Blender, FitToLinearLeavesNoRotationAgainstTheLinearBlend) {
+  const Polygon_2d shape = star(48);
+  const Numeric_hierarchy h = alternating_hierarchy({shape, transformed(star(48), 0.9, 1.5, {2, 1})});
+  Blender_options to_linear;
+  to_linear.placement = Placement::fit_to_linear;
+  Blender fitted(h, to_linear), inputs(h);
+  for (double t : {0.2, 0.5, 0.7}) {
+    const Polygon_2d linear = linear_blend(h, {1 - t, t});
+    const Polygon_2d& out = fitted.blend({1 - t, t});
+    const Rigid_motion m = rigid_fit(out, linear);
+    EXPECT_NEAR(m.angle(), 0.0, 1e-12) << "t = " << t;
+    EXPECT_LE(distance(m.from, m.to), 1e-12 * diameter(shape)) << "t = " << t;
+    const Polygon_2d& other = inputs.blend({1 - t, t});
+    const Rigid_motion apart = rigid_fit(other, out);
+    Polygon_2d moved;
+    for (const Point_2d& p : other) moved.push_back(apart(p));
+    EXPECT_LE(max_distance(moved, out), 1e-9 * diameter(shape)) << "t = " << t;
+  }
+}
+
 // The frame blend averages the base and the apex's coordinates in the base's
 // frame: the blend of two triangles is the linear blend of the triangles laid
 // in their frames, so it keeps a weighted mean area, and an apex that crosses

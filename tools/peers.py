@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The peers' morphs beside polyblend's: flubber (npm, tools/peers/) morphs
-through every corpus set two shapes at a time, with the frame schedule of
-`polyblend eval`, and each frame is measured as `polyblend eval` measures
-(simple frames decided exactly by `polyblend check`, area drift against the
-weighted mean of the input areas). Prints a Markdown table.
+"""The peers' morphs beside polyblend's: flubber and GSAP's MorphSVGPlugin
+(npm, tools/peers/) morph through every corpus set two shapes at a time, with
+the frame schedule of `polyblend eval`, and each frame is measured as
+`polyblend eval` measures (simple frames decided exactly by `polyblend
+check`, area drift against the weighted mean of the input areas). Prints a
+Markdown table.
 
     (cd tools/peers && npm ci) && python3 tools/peers.py [BUILD_DIR]
 """
@@ -19,6 +20,7 @@ build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build")
 cli = os.path.join(build, "polyblend")
 FRAMES = 101
 MAX_VERTICES = 2000  # flubber takes minutes on the 20,000-vertex set
+PEERS = {"flubber 0.4.2": "flubber_morph.mjs", "GSAP 3.15.1 MorphSVG": "gsap_morph.mjs"}
 
 
 def read_poly(path):
@@ -50,11 +52,11 @@ def is_simple(ring, folder, k):
     return subprocess.run([cli, "check", path], capture_output=True).returncode == 0
 
 
-def measure(set_dir):
+def measure(set_dir, script):
     shapes = [read_poly(p) for p in sorted(glob.glob(os.path.join(set_dir, "*.poly")))]
     if len(shapes[0]) > MAX_VERTICES:
         return None
-    morph = subprocess.run(["node", os.path.join(root, "tools", "peers", "flubber_morph.mjs")],
+    morph = subprocess.run(["node", os.path.join(root, "tools", "peers", script)],
                            input=json.dumps({"shapes": shapes, "frames": FRAMES}), capture_output=True,
                            text=True, check=True)
     frames = json.loads(morph.stdout)
@@ -70,15 +72,16 @@ def measure(set_dir):
 
 
 def main():
-    print("| set | flubber 0.4.2 simple frames | mean area drift | worst area drift |\n|---|---|---|---|")
+    print("| set | peer | simple frames | mean area drift | worst area drift |\n|---|---|---|---|---|")
     for set_dir in sorted(glob.glob(os.path.join(root, "tests", "data", "sets", "*"))):
         name = os.path.basename(set_dir)
-        m = measure(set_dir)
-        if m is None:
-            print(f"| {name} | not measured (over {MAX_VERTICES} vertices) | | |")
-        else:
-            print(f"| {name} | {m[0]} / {FRAMES} | {100 * m[1]:.2f}% | {100 * m[2]:.2f}% |")
-        sys.stdout.flush()
+        for peer, script in PEERS.items():
+            m = measure(set_dir, script)
+            if m is None:
+                print(f"| {name} | {peer} | not measured (over {MAX_VERTICES} vertices) | | |")
+            else:
+                print(f"| {name} | {peer} | {m[0]} / {FRAMES} | {100 * m[1]:.2f}% | {100 * m[2]:.2f}% |")
+            sys.stdout.flush()
 
 
 if __name__ == "__main__":

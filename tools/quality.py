@@ -3,7 +3,8 @@
 morph through the shapes) on every corpus set, for the linear blend, the
 default hierarchical blend and the paper's (--triangle-blend paper
 --placement paper), each hierarchical one with and without repair, and the
-peer flubber where tools/peers is installed (tools/peers.py).
+peers flubber and GSAP's MorphSVG where tools/peers is installed
+(tools/peers.py).
 
     (cd tools/peers && npm ci) && python3 tools/quality.py [BUILD_DIR]      (default: build)
 """
@@ -39,9 +40,11 @@ from each shape to the next, in file order, with the default construction (size 
   move without making close edges meet in doubles, left where the paper's placement puts them.
 
 *default* is `--triangle-blend frame --placement fit`; *paper* is `--triangle-blend paper --placement paper`,
-the method of the paper (doc/blending.md). *flubber* is flubber 0.4.2 (npm) morphing each pair of consecutive
-shapes on the same schedule (tools/peers.py): it resamples the outlines itself, so only its simple frames and
-area drift compare. The strip under each table shows seven frames of the morph: linear (grey), default (blue),
+the method of the paper (doc/blending.md); *flat first* is the default blend on a hierarchy built with
+`--removal-order flat` (doc/hierarchy.md). The peers, flubber 0.4.2 and GSAP 3.15.1's MorphSVGPlugin (npm,
+run by node, MorphSVG on a jsdom document), morph each pair of consecutive shapes on the same schedule with
+their defaults (tools/peers.py); they match and resample the outlines themselves, so only their simple frames
+and area drift compare. The strip under each table shows seven frames of the morph: linear (grey), default (blue),
 paper (orange)."""
 
 
@@ -50,13 +53,17 @@ def table(shapes, flags):
     return out.strip().splitlines()
 
 
-def flubber_row(set_dir):
+def peer_rows(set_dir):
     if not os.path.isdir(os.path.join(root, "tools", "peers", "node_modules")):
-        return "| flubber | not measured: run npm ci in tools/peers | | | | | | | | | | |"
-    m = peers.measure(set_dir)
-    if m is None:
-        return f"| flubber | not measured: over {peers.MAX_VERTICES} vertices | | | | | | | | | | |"
-    return f"| flubber | {m[0]} / {peers.FRAMES} | {100 * m[1]:.2f}% | {100 * m[2]:.2f}% | | | | | | | | |"
+        return ["| peers | not measured: run npm ci in tools/peers | | | | | | | | | | |"]
+    rows = []
+    for peer, script in peers.PEERS.items():
+        m = peers.measure(set_dir, script)
+        if m is None:
+            rows.append(f"| {peer} | not measured: over {peers.MAX_VERTICES} vertices | | | | | | | | | | |")
+        else:
+            rows.append(f"| {peer} | {m[0]} / {peers.FRAMES} | {100 * m[1]:.2f}% | {100 * m[2]:.2f}% | | | | | | | | |")
+    return rows
 
 
 def main():
@@ -70,10 +77,12 @@ def main():
         strip = os.path.join(images, name + ".svg")
         default = table(shapes, ["--strip", strip] if drawn else [])
         paper = table(shapes, ["--triangle-blend", "paper", "--placement", "paper"])
+        flat = table(shapes, ["--removal-order", "flat"])
         rows = default[:3]
         rows += [r.replace("| hierarchical", "| default", 1) for r in default[3:]]
         rows += [r.replace("| hierarchical", "| paper", 1) for r in paper[3:]]
-        rows.append(flubber_row(set_dir))
+        rows += [r.replace("| hierarchical", "| flat first", 1) for r in flat[3:]]
+        rows += peer_rows(set_dir)
         picture = f"![{name}: linear, default, paper](images/quality/{name}.svg)" if drawn else "(No strip: too large.)"
         lines += [f"## {name}", "", *rows, "", picture, ""]
         print(name, file=sys.stderr)

@@ -88,6 +88,12 @@ enum class Placement {
   /// weights. The blend keeps the orientation and position of its inputs,
   /// and a rigid motion of the inputs is reproduced exactly.
   fit_to_inputs,
+  /// The rotation and translation that bring the reconstructed polygon
+  /// closest, in least squares over its vertices, to the linear blend of the
+  /// same weights (the same as closest to the inputs, in the weighted sum of
+  /// the squared distances). It never turns against the linear blend, but a
+  /// shape blended with a turned copy of itself turns unevenly in t.
+  fit_to_linear,
   /// Paper 6.3: the root's base midpoint at the weighted mean of the shapes',
   /// the root turned by its blended angle.
   paper,
@@ -225,6 +231,8 @@ class Blender {
   void place_polygon(const Frame_weights& f, int stop_level);
   template <class Ids>
   void fit_to_inputs(const Frame_weights& f, const Ids& ids);
+  template <class Ids>
+  double mean_rotation_to_inputs(const Ids& ids) const;
   void turn_block(std::size_t first, std::size_t size);
   void place_root(const Frame_weights& f, Blend_trace* trace);
   template <bool traced, bool in_slot_order>
@@ -244,6 +252,7 @@ class Blender {
   // takes, the one that places it (the root's for the root's base).
   std::vector<std::uint32_t> vertex_slot_;
   std::vector<double> shape_share_;  // per shape, its weight summed over the placed vertices
+  std::vector<Point_2d> linear_;     // per vertex id, its linear blend in the frame
   std::vector<double> unplaced_;  // a repaired frame's state_ before its placement
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
