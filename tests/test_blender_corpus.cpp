@@ -197,6 +197,37 @@ TEST(BlendArea, DefaultBlendKeepsTheAreaOfTheSmallCorpusSets) {
   }
 }
 
+// On glyphs of one letter in several fonts, the flat-first order of removals
+// blends closer to the linear blend than the angle vector: the mean distance
+// of the vertices from the linear blend's, after the best rigid alignment,
+// over a morph through the fonts, in units of the bounding-box diagonal.
+TEST(BlendDeviation, FlatFirstOrderBlendsGlyphsCloseToLinear) {
+  for (const std::string set : {"digits-2-4fonts-n150", "letters-M-5fonts-n120", "letters-S-4fonts-n150"}) {
+    const auto shapes = polyblend_test::load_set<Epick>(set);
+    Compatible_hierarchy_options flat_first;
+    flat_first.removal_order = Removal_order::flat_first;
+    double deviation[2] = {0, 0};
+    for (int order = 0; order < 2; ++order) {
+      const Numeric_hierarchy h =
+          make_numeric_hierarchy(order == 0 ? Hierarchy(shapes) : Hierarchy(shapes, flat_first));
+      Blender blender(h);
+      constexpr std::size_t frames = 21;
+      for (std::size_t k = 0; k < frames; ++k) {
+        const std::vector<double> w = morph_through_shapes(h.shape_count(), k, frames);
+        const Polygon_2d linear = linear_blend(h, w), out = blender.blend(w);
+        const Rigid_motion m = rigid_fit(out, linear);
+        double sum = 0;
+        for (std::size_t i = 0; i < out.size(); ++i) sum += distance(m(out[i]), linear[i]);
+        deviation[order] += sum / static_cast<double>(out.size()) / bounding_box_diagonal(linear) / frames;
+      }
+    }
+    std::printf("[ info     ] %s: mean deviation from linear %.2f%% (angle vector), %.2f%% (flat first)\n",
+                set.c_str(), 100 * deviation[0], 100 * deviation[1]);
+    EXPECT_LT(deviation[1], deviation[0]) << set;
+    EXPECT_LE(deviation[1], 0.02) << set;
+  }
+}
+
 // ---- every corpus set ----------------------------------------------------------------
 
 class Corpus_set : public ::testing::TestWithParam<std::string> {};

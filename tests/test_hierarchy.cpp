@@ -230,6 +230,23 @@ TEST(Construction, RandomSetsOfTwoToFourShapes) {
   std::printf("[ info     ] forced refinement in %zu of 300 random sets\n", forced);
 }
 
+// The flat-first order of removals builds other hierarchies by the same
+// exact tests: every one verifies, on random sets (with forced refinement)
+// as on the corpus.
+TEST(Construction, FlatFirstOrderBuildsValidHierarchiesOfRandomSets) {
+  CGAL::Random random(13);
+  Compatible_hierarchy_options options;
+  options.removal_order = Removal_order::flat_first;
+  for (int round = 0; round < 150; ++round) {
+    const auto set = random_set<Epick>(2 + round % 3, 5 + round % 20, random, round % 4 == 0 ? 20 : 0);
+    const Hierarchy h(set, options);
+    expect_structure(h);
+    expect_every_level_simple(h);
+    const Verification_result r = verify_hierarchy(h);
+    ASSERT_TRUE(r) << "round " << round << ": " << r.message();
+  }
+}
+
 class Corpus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Corpus, BothKernelsBuildValidHierarchies) {
@@ -245,6 +262,18 @@ TEST_P(Corpus, BothKernelsBuildValidHierarchies) {
   const Compatible_hierarchy_2<Epeck_hierarchy_traits> exact(load_set<Epeck>(GetParam()));
   EXPECT_TRUE(verify_hierarchy(exact));
   EXPECT_EQ(exact.topology().triangles().size(), h.topology().triangles().size());
+}
+
+TEST_P(Corpus, FlatFirstOrderBuildsValidHierarchies) {
+  const auto set = load_set<Epick>(GetParam());
+  if (set.front().size() > 2000) GTEST_SKIP() << "the angle-vector test covers the largest set";
+  Compatible_hierarchy_options options;
+  options.removal_order = Removal_order::flat_first;
+  const Hierarchy h(set, options), paper(set);
+  expect_structure(h);
+  const Verification_result r = verify_hierarchy(h);
+  EXPECT_TRUE(r) << r.message();
+  EXPECT_NE(json_of(h), json_of(paper)) << "the order changes the hierarchy";
 }
 
 TEST_P(Corpus, SameInputGivesByteIdenticalJson) {

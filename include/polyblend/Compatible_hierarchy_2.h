@@ -20,8 +20,26 @@
 
 namespace polyblend {
 
+/// Which removable vertex the construction removes next (doc/hierarchy.md,
+/// The order of removals). The exact removal and insertion tests are the
+/// same for every order: an order changes only which valid hierarchy is built.
+enum class Removal_order {
+  /// Paper Eq. 1: the vertex whose angle vector (the angles below pi
+  /// ascending, then those above descending) is smallest: the sharpest
+  /// corners first.
+  angle_vector,
+  /// The vertex whose triangle is flattest and smallest, the worst over the
+  /// shapes of area / base^2 + area / the shape's area: refinement vertices
+  /// and near-collinear runs first, sharp corners last, so that the triangles
+  /// have long bases. Better on similar shapes (glyphs in several fonts),
+  /// worse on unlike ones (doc/quality.md).
+  flat_first,
+};
+
 /// Optional settings of the construction.
 struct Compatible_hierarchy_options {
+  /// The order of removals.
+  Removal_order removal_order = Removal_order::angle_vector;
   /// The size restriction of paper 5.2: before a removal, split the removed
   /// vertex's incident edges that are longer than the per-shape threshold.
   bool size_restriction = true;

@@ -20,6 +20,12 @@ std::function<void(std::size_t, std::size_t)> progress_display(const char* what)
 }
 
 void Construction_flags::add_to(CLI::App* sub) {
+  const std::map<std::string, Removal_order> orders = {{"angle", Removal_order::angle_vector},
+                                                       {"flat", Removal_order::flat_first}};
+  sub->add_option("--removal-order", removal_order,
+                  "angle (default: sharpest corners first, paper Eq. 1) or flat (flattest triangles first; better on "
+                  "similar shapes)")
+      ->transform(CLI::CheckedTransformer(orders));
   sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
   sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
       ->check(CLI::NonNegativeNumber);
@@ -30,12 +36,14 @@ void Construction_flags::add_to(CLI::App* sub) {
 
 void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
   const std::map<std::string, Triangle_blend> blends = {{"frame", Triangle_blend::frame}, {"paper", Triangle_blend::paper}};
-  const std::map<std::string, Placement> placements = {{"fit", Placement::fit_to_inputs}, {"paper", Placement::paper}};
+  const std::map<std::string, Placement> placements = {
+      {"fit", Placement::fit_to_inputs}, {"linear", Placement::fit_to_linear}, {"paper", Placement::paper}};
   sub->add_option("--triangle-blend", options.triangle_blend,
                   "frame (default: base length and apex coordinates averaged) or paper (edge lengths, paper 6.2)")
       ->transform(CLI::CheckedTransformer(blends));
   sub->add_option("--placement", options.placement,
-                  "fit (default: the mean of the rigid fits to the inputs) or paper (the root's blended place)")
+                  "fit (default: the mean of the rigid fits to the inputs), linear (the rigid fit to the linear "
+                  "blend) or paper (the root's blended place)")
       ->transform(CLI::CheckedTransformer(placements));
   if (with_repair)
     sub->add_flag("--repair", options.repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
@@ -43,6 +51,7 @@ void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
 
 Compatible_hierarchy_options Construction_flags::options() const {
   Compatible_hierarchy_options o;
+  o.removal_order = removal_order;
   o.size_restriction = !no_size_restriction;
   if (d_max >= 0) o.d_max = d_max;
   o.max_created_vertices = max_created;

@@ -39,6 +39,7 @@ std::function<void(std::size_t, std::size_t)> progress_display(const char* what)
 
 /// The construction settings shared by every command that builds hierarchies.
 struct Construction_flags {
+  Removal_order removal_order = Removal_order::angle_vector;
   bool no_size_restriction = false;
   double d_max = -1;
   std::size_t max_created = 0;

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <queue>
 #include <string>
@@ -137,8 +138,30 @@ class Hierarchy_builder {
     ++version_[v];
   }
 
-  // Angles below pi ascending, then those at or above pi descending (paper Eq. 1).
-  std::vector<double> angle_vector(Vertex_id v) const {
+  // The key of Removal_order::flat_first: the worst over the shapes of the
+  // triangle's area over its base squared (how far from flat) plus its area
+  // over the shape's (how much of the shape it holds), from the stored points
+  // in doubles: the key orders removals, it decides nothing.
+  double flatness(Vertex_id v) const {
+    const Alive_ring& ring = state_.ring();
+    double worst = 0;
+    for (std::size_t s = 0; s < n_; ++s) {
+      const Point_2 &pu = state_.point(s, ring.prev(v)), &pv = state_.point(s, v), &pw = state_.point(s, ring.next(v));
+      const double area = std::abs(triangle_area(pu, pv, pw));
+      const double bx = CGAL::to_double(pw.x()) - CGAL::to_double(pu.x());
+      const double by = CGAL::to_double(pw.y()) - CGAL::to_double(pu.y());
+      const double key = area / (bx * bx + by * by) + area / std::abs(area_[s]);
+      // Doubles that underflow give 0 / 0: such a vertex goes last, and the
+      // heap's order stays strict.
+      worst = std::max(worst, std::isnan(key) ? std::numeric_limits<double>::infinity() : key);
+    }
+    return worst;
+  }
+
+  // The removal order's key of v; for Removal_order::angle_vector, the angles
+  // below pi ascending, then those at or above pi descending (paper Eq. 1).
+  std::vector<double> removal_key(Vertex_id v) const {
+    if (options_.removal_order == Removal_order::flat_first) return {flatness(v)};
     std::vector<double> key(angles_.begin() + v * n_, angles_.begin() + (v + 1) * n_);
     const auto mid = std::partition(key.begin(), key.end(), [](double a) { return a < CGAL_PI; });
     std::sort(key.begin(), mid);
@@ -146,7 +169,7 @@ class Hierarchy_builder {
     return key;
   }
 
-  void queue(Vertex_id v) { heap_.push(Entry{v, ++version_[v], angle_vector(v)}); }
+  void queue(Vertex_id v) { heap_.push(Entry{v, ++version_[v], removal_key(v)}); }
 
   bool top_is_current() {
     while (!heap_.empty()) {
@@ -348,7 +371,7 @@ class Hierarchy_builder {
     int best_k = max_halvings + 1;
     std::vector<double> best_key;
     for (Vertex_id v : state_.ring().sequence()) {
-      const std::vector<double> key = angle_vector(v);
+      const std::vector<double> key = removal_key(v);
       for (int k = 1; k <= std::min(best_k, max_halvings); ++k) {
         if (k == best_k && !(key < best_key)) break;
         if (corner_can_be_cut(v, k)) {
