@@ -586,9 +586,9 @@ void Blender::place_polygon(const Frame_weights& f, int stop_level) {
       Vertex_id operator[](std::size_t i) const { return static_cast<Vertex_id>(i); }
       std::size_t size() const { return count; }
     };
-    fit_to_inputs(f, Input_ids{hierarchy_->input_vertex_count()});
+    place_rigidly(f, Input_ids{hierarchy_->input_vertex_count()});
   } else {
-    fit_to_inputs(f, hierarchy_->topology().polygon_at_level(stop_level));
+    place_rigidly(f, hierarchy_->topology().polygon_at_level(stop_level));
   }
 }
 
@@ -596,7 +596,7 @@ void Blender::place_polygon(const Frame_weights& f, int stop_level) {
 // their linear blend. Each vertex takes the weights of the triangle that
 // placed it, so that per-triangle weights are placed alike.
 template <class Ids>
-void Blender::fit_to_inputs(const Frame_weights& f, const Ids& ids) {
+void Blender::place_rigidly(const Frame_weights& f, const Ids& ids) {
   const Numeric_hierarchy& h = *hierarchy_;
   const std::size_t n = h.shape_count(), count = ids.size();
   std::fill(shape_share_.begin(), shape_share_.end(), 0.0);

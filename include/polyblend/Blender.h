@@ -230,7 +230,7 @@ class Blender {
   void blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
   void place_polygon(const Frame_weights& f, int stop_level);
   template <class Ids>
-  void fit_to_inputs(const Frame_weights& f, const Ids& ids);
+  void place_rigidly(const Frame_weights& f, const Ids& ids);
   template <class Ids>
   double mean_rotation_to_inputs(const Ids& ids) const;
   void turn_block(std::size_t first, std::size_t size);
