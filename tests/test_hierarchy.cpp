@@ -247,6 +247,22 @@ TEST(Construction, FlatFirstOrderBuildsValidHierarchiesOfRandomSets) {
   }
 }
 
+// Every corpus set up to 2,000 vertices; the angle-vector tests cover the
+// 20,000-vertex set, whose construction and check take most of a minute.
+TEST(Construction, FlatFirstOrderBuildsValidHierarchiesOfTheCorpus) {
+  Compatible_hierarchy_options options;
+  options.removal_order = Removal_order::flat_first;
+  for (const std::string& name : corpus_sets()) {
+    const auto set = load_set<Epick>(name);
+    if (set.front().size() > 2000) continue;
+    const Hierarchy h(set, options), paper(set);
+    expect_structure(h);
+    const Verification_result r = verify_hierarchy(h);
+    EXPECT_TRUE(r) << name << ": " << r.message();
+    EXPECT_NE(json_of(h), json_of(paper)) << name << ": the order changes the hierarchy";
+  }
+}
+
 class Corpus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Corpus, BothKernelsBuildValidHierarchies) {
@@ -262,18 +278,6 @@ TEST_P(Corpus, BothKernelsBuildValidHierarchies) {
   const Compatible_hierarchy_2<Epeck_hierarchy_traits> exact(load_set<Epeck>(GetParam()));
   EXPECT_TRUE(verify_hierarchy(exact));
   EXPECT_EQ(exact.topology().triangles().size(), h.topology().triangles().size());
-}
-
-TEST_P(Corpus, FlatFirstOrderBuildsValidHierarchies) {
-  const auto set = load_set<Epick>(GetParam());
-  if (set.front().size() > 2000) GTEST_SKIP() << "the angle-vector test covers the largest set";
-  Compatible_hierarchy_options options;
-  options.removal_order = Removal_order::flat_first;
-  const Hierarchy h(set, options), paper(set);
-  expect_structure(h);
-  const Verification_result r = verify_hierarchy(h);
-  EXPECT_TRUE(r) << r.message();
-  EXPECT_NE(json_of(h), json_of(paper)) << "the order changes the hierarchy";
 }
 
 TEST_P(Corpus, SameInputGivesByteIdenticalJson) {

@@ -29,10 +29,8 @@ double weighted_mean(const std::vector<double>& w, const std::vector<double>& va
   return mean;
 }
 
-// The distances between corresponding vertices, after `a` is moved by the
-// rigid motion that fits it best to `b`.
-std::vector<double> aligned_distances(const Polygon_2d& a, const Polygon_2d& b) {
-  const Rigid_motion m = rigid_fit(a, b);
+// The distances between corresponding vertices of `b` and of `a` moved by `m`.
+std::vector<double> moved_distances(const Polygon_2d& a, const Rigid_motion& m, const Polygon_2d& b) {
   std::vector<double> out;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Point_2d p = m(a[i]);
@@ -70,7 +68,8 @@ struct Quality {
     simple += check_simple(blend).simple;
     drift_sum += drift;
     worst_drift = std::max(worst_drift, drift);
-    const std::vector<double> d = aligned_distances(blend, linear);
+    const Rigid_motion fit = rigid_fit(blend, linear);
+    const std::vector<double> d = moved_distances(blend, fit, linear);
     double sum = 0;
     for (double x : d) sum += x;
     deviation_sum += sum / static_cast<double>(d.size()) / diagonal;
@@ -78,7 +77,7 @@ struct Quality {
     const double wiggle = absolute_turning(blend) / weighted_mean(w, in.turning);
     wiggle_sum += wiggle;
     worst_wiggle = std::max(worst_wiggle, wiggle);
-    worst_rotation = std::max(worst_rotation, std::fabs(rigid_fit(blend, linear).angle()) * 180 / 3.141592653589793);
+    worst_rotation = std::max(worst_rotation, std::fabs(fit.angle()) * 180 / 3.141592653589793);
   }
 
   // The repaired output against the unrepaired blend of the same frame.

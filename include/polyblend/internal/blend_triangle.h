@@ -8,8 +8,9 @@
 // signed coordinate across the base needs no side groups: an apex that
 // crosses the base line moves the blend continuously.
 //
-// The paper's blend (6.2) averages edge lengths. A triangle (u, v, w) with base u -> w is kept as its three triangle
-// inequality excesses rather than as its side lengths b, p, q:
+// The paper's blend (6.2) averages edge lengths. A triangle (u, v, w) with
+// base u -> w is kept as its three triangle inequality excesses rather than
+// as its side lengths b, p, q:
 //   at_apex  = p + q - b   (the corner at the detail vertex v)
 //   at_start = b + p - q   (the corner at u)
 //   at_end   = b + q - p   (the corner at w)
@@ -190,6 +191,14 @@ inline std::size_t heaviest_shape(std::size_t n, const double* w, std::size_t st
   return heaviest;
 }
 
+/// w wrap(phi - phi_ref), the term of one shape in a blended angle; with
+/// `wrap` false the caller knows that phi - phi_ref lies in (-pi, pi].
+template <bool wrap, class V>
+inline V weighted_turn(V weight, V angle, V ref_angle) {
+  if constexpr (wrap) return weight * wrap_angle(angle - ref_angle);
+  return weight * (angle - ref_angle);
+}
+
 /// Blends the triangles of `n` shapes, `sample(s)` giving shape s. The
 /// angles are averaged around the angle phi_ref of the heaviest shape,
 /// phi_ref + sum_s w_s wrap(phi_s - phi_ref), so that angles near +-pi do not
@@ -206,12 +215,9 @@ inline Blended<V> blend_samples(Count n, const Sample& sample, V ref_angle) {
   const auto terms = [&](std::size_t s) {
     const auto x = sample(s);
     const V apex = x.weight * x.at_apex, start = x.weight * x.at_start, end = x.weight * x.at_end;
-    const V difference = x.angle - ref_angle;
-    V turn = difference;
-    if constexpr (wrap) turn = wrap_angle(difference);
     return Terms{{where(x.left, apex), where(x.left, start), where(x.left, end)},
                  {where_not(x.left, apex), where_not(x.left, start), where_not(x.left, end)},
-                 x.weight * turn};
+                 weighted_turn<wrap>(x.weight, x.angle, ref_angle)};
   };
   Terms sum = terms(0);
   for (std::size_t s = 1; s < n; ++s) {
@@ -231,11 +237,7 @@ inline Blended<V> blend_samples(Count n, const Sample& sample, V ref_angle) {
 /// for the frame blend: base length and apex coordinates are weighted means.
 template <bool wrap = true, class V, class Count, class Sample>
 inline Blended<V> blend_frame_samples(Count n, const Sample& sample, V ref_angle) {
-  const auto turn = [&](const Frame_sample<V>& x) {
-    const V difference = x.angle - ref_angle;
-    if constexpr (wrap) return x.weight * wrap_angle(difference);
-    return x.weight * difference;
-  };
+  const auto turn = [&](const Frame_sample<V>& x) { return weighted_turn<wrap>(x.weight, x.angle, ref_angle); };
   const Frame_sample<V> first = sample(0);
   Blended<V> sum{{first.weight * first.base, {first.weight * first.apex_x, first.weight * first.apex_y}}, turn(first)};
   for (std::size_t s = 1; s < n; ++s) {
