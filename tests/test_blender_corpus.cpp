@@ -33,10 +33,11 @@ std::vector<Epick::Point_2> to_points(const Polygon_2d& polygon) {
   return polyblend_test::to_kernel<Epick>(polygon);
 }
 
-Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes) {
+Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes,
+                                    const Compatible_hierarchy_options& options = {}) {
   std::vector<std::vector<Epick::Point_2>> points;
   for (const Polygon_2d& shape : shapes) points.push_back(to_points(shape));
-  return make_numeric_hierarchy(Hierarchy(points));
+  return make_numeric_hierarchy(Hierarchy(points, options));
 }
 
 // The hierarchy of a corpus set, built once per test program.
@@ -86,36 +87,50 @@ Polygon_2d arm(double elbow_angle) {
   return out;
 }
 
-// Both triangle blends keep the forearm and bend it halfway; the linear
-// blend shortens it. The frame blend averages the apex coordinates, so a leg
-// that turns against its base shortens by the cosine of half the turn: on
-// this arm the forearm comes out 1.0% short (9.900 of 10), the paper's blend
-// keeps it to 0.2%.
+// On the greedy schedule's hierarchy both triangle blends keep the forearm
+// and bend it halfway; the linear blend shortens it. The frame blend
+// averages the apex coordinates, so a leg that turns against its base
+// shortens by the cosine of half the turn: on this arm the forearm comes out
+// 1.0% short (9.900 of 10), the paper's blend keeps it to 0.2%. The rounds
+// schedule makes large triangles across the elbow, whose blend shortens the
+// forearm by 4.1% (frame) and 2.7% (paper), with the same bend
+// (doc/blending.md).
 TEST(ArticulatedMotion, ForearmKeepsItsLengthAndBendsHalfway) {
   const double bend = 150 * pi / 180;
   const Polygon_2d straight = arm(0), bent = arm(bend);
   ASSERT_EQ(straight.size(), 82u);
-  const Numeric_hierarchy h = numeric_hierarchy({straight, bent});
-  const Polygon_2d linear = linear_blend(h, {0.5, 0.5});
   const auto forearm = [](const Polygon_2d& p) { return distance(p[hand_top], p[pivot_index]); };
   const auto elbow_angle = [](const Polygon_2d& p) {
     const Point_2d upper{p[pivot_index].x - p[shoulder_top].x, p[pivot_index].y - p[shoulder_top].y};
     const Point_2d fore{p[hand_top].x - p[pivot_index].x, p[hand_top].y - p[pivot_index].y};
     return std::atan2(upper.x * fore.y - upper.y * fore.x, upper.x * fore.x + upper.y * fore.y);
   };
-  const std::pair<Triangle_blend, double> cases[] = {{Triangle_blend::frame, 0.101}, {Triangle_blend::paper, 0.1}};
-  for (const auto& [kind, tolerance] : cases) {
+  struct Case {
+    Removal_schedule schedule;
+    Triangle_blend blend;
+    double tolerance;
+  };
+  const Case cases[] = {{Removal_schedule::greedy, Triangle_blend::frame, 0.101},
+                        {Removal_schedule::greedy, Triangle_blend::paper, 0.1},
+                        {Removal_schedule::rounds, Triangle_blend::frame, 0.42},
+                        {Removal_schedule::rounds, Triangle_blend::paper, 0.28}};
+  for (const Case& c : cases) {
+    Compatible_hierarchy_options construction;
+    construction.schedule = c.schedule;
+    const Numeric_hierarchy h = numeric_hierarchy({straight, bent}, construction);
     Blender_options options;
-    options.triangle_blend = kind;
+    options.triangle_blend = c.blend;
     const Polygon_2d hierarchical = blend(h, {0.5, 0.5}, false, options);
-    std::printf("[ info     ] arm at t = 0.5, %s blend: forearm %.3f (hierarchical), %.3f (linear), of 10; "
-                "bend %.1f degrees (hierarchical)\n",
-                kind == Triangle_blend::frame ? "frame" : "paper", forearm(hierarchical), forearm(linear),
+    const Polygon_2d linear = linear_blend(h, {0.5, 0.5});
+    std::printf("[ info     ] arm at t = 0.5, %s schedule, %s blend: forearm %.3f (hierarchical), %.3f (linear), of "
+                "10; bend %.1f degrees (hierarchical)\n",
+                c.schedule == Removal_schedule::greedy ? "greedy" : "rounds",
+                c.blend == Triangle_blend::frame ? "frame" : "paper", forearm(hierarchical), forearm(linear),
                 elbow_angle(hierarchical) * 180 / pi);
-    EXPECT_NEAR(forearm(hierarchical), 10.0, tolerance);
+    EXPECT_NEAR(forearm(hierarchical), 10.0, c.tolerance);
     EXPECT_NEAR(elbow_angle(hierarchical), bend / 2, 5 * pi / 180);
+    EXPECT_LT(forearm(linear), 9.0);
   }
-  EXPECT_LT(forearm(linear), 9.0);
 }
 
 // ---- rigid motion of a corpus shape ------------------------------------------------
@@ -197,19 +212,21 @@ TEST(BlendArea, DefaultBlendKeepsTheAreaOfTheSmallCorpusSets) {
   }
 }
 
-// On glyphs of one letter in several fonts, the flat-first order of removals
-// blends closer to the linear blend than the angle vector: the mean distance
-// of the vertices from the linear blend's, after the best rigid alignment,
-// over a morph through the fonts, in units of the bounding-box diagonal.
-TEST(BlendDeviation, FlatFirstOrderBlendsGlyphsCloseToLinear) {
+// On glyphs of one letter in several fonts, the default blends within 2% of
+// the linear blend, closer than the greedy schedule, and the flat-first
+// order closer still: the mean distance of the vertices from the linear
+// blend's, after the best rigid alignment, over a morph through the fonts,
+// in units of the bounding-box diagonal.
+TEST(BlendDeviation, GlyphsBlendCloseToLinear) {
+  Compatible_hierarchy_options flat_first, greedy;
+  flat_first.removal_order = Removal_order::flat_first;
+  greedy.schedule = Removal_schedule::greedy;
+  const Compatible_hierarchy_options variants[] = {{}, flat_first, greedy};
   for (const std::string set : {"digits-2-4fonts-n150", "letters-M-5fonts-n120", "letters-S-4fonts-n150"}) {
     const auto shapes = polyblend_test::load_set<Epick>(set);
-    Compatible_hierarchy_options flat_first;
-    flat_first.removal_order = Removal_order::flat_first;
-    double deviation[2] = {0, 0};
-    for (int order = 0; order < 2; ++order) {
-      const Numeric_hierarchy h =
-          make_numeric_hierarchy(order == 0 ? Hierarchy(shapes) : Hierarchy(shapes, flat_first));
+    double deviation[3] = {0, 0, 0};
+    for (int v = 0; v < 3; ++v) {
+      const Numeric_hierarchy h = make_numeric_hierarchy(Hierarchy(shapes, variants[v]));
       Blender blender(h);
       constexpr std::size_t frames = 21;
       for (std::size_t k = 0; k < frames; ++k) {
@@ -218,13 +235,14 @@ TEST(BlendDeviation, FlatFirstOrderBlendsGlyphsCloseToLinear) {
         const Rigid_motion m = rigid_fit(out, linear);
         double sum = 0;
         for (std::size_t i = 0; i < out.size(); ++i) sum += distance(m(out[i]), linear[i]);
-        deviation[order] += sum / static_cast<double>(out.size()) / bounding_box_diagonal(linear) / frames;
+        deviation[v] += sum / static_cast<double>(out.size()) / bounding_box_diagonal(linear) / frames;
       }
     }
-    std::printf("[ info     ] %s: mean deviation from linear %.2f%% (angle vector), %.2f%% (flat first)\n",
-                set.c_str(), 100 * deviation[0], 100 * deviation[1]);
+    std::printf("[ info     ] %s: mean deviation from linear %.2f%% (default), %.2f%% (flat first), %.2f%% (greedy)\n",
+                set.c_str(), 100 * deviation[0], 100 * deviation[1], 100 * deviation[2]);
+    EXPECT_LE(deviation[0], 0.02) << set;
+    EXPECT_LT(deviation[0], deviation[2]) << set;
     EXPECT_LT(deviation[1], deviation[0]) << set;
-    EXPECT_LE(deviation[1], 0.02) << set;
   }
 }
 

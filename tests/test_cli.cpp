@@ -312,9 +312,10 @@ TEST_F(Cli, BlendCorrespondsShapesOfDifferentVertexCounts) {
 TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
   const std::string set = data + "/sets/jet-spider-n300/";
   const std::string shapes = set + "fa-jet-fighter-up.poly " + set + "fa-spider.poly";
-  ASSERT_EQ(run("blend " + shapes + " -w 0.5,0.5 -o " + path("plain.poly")).code, 0);
+  // This blend self-intersects on the hierarchy of the greedy schedule.
+  ASSERT_EQ(run("blend " + shapes + " -w 0.5,0.5 --schedule greedy -o " + path("plain.poly")).code, 0);
   EXPECT_EQ(run("check " + path("plain.poly")).code, 1);
-  const Outcome repaired = run("blend " + shapes + " -w 0.5,0.5 --repair -o " + path("repaired.poly"));
+  const Outcome repaired = run("blend " + shapes + " -w 0.5,0.5 --schedule greedy --repair -o " + path("repaired.poly"));
   ASSERT_EQ(repaired.code, 0) << repaired.output;
   EXPECT_EQ(run("check " + path("repaired.poly")).code, 0);
   const Outcome morph = run("morph " + specs + "dog-to-duck-via-turkey.json --frames 21 --repair -o " + path("m.svg"));
@@ -326,8 +327,8 @@ TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
 
 TEST_F(Cli, RepairSaysWhenItTookTheLastResort) {
   const std::string set = data + "/repair/forced-drop/";
-  const Outcome r = run("blend " + set + "a.poly " + set + "b.poly -w 0.79048283710144462,0.11343992014881224 --repair -o " +
-                        path("forced.poly"));
+  const Outcome r = run("blend " + set + "a.poly " + set + "b.poly -w 0.79048283710144462,0.11343992014881224 --repair "
+                        "--schedule greedy -o " + path("forced.poly"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "1 refinement vertices could not be dropped at their levels\n")) << r.output;
   EXPECT_TRUE(contains(r.output, "% toward the heaviest shape to make it simple")) << r.output;

@@ -63,7 +63,8 @@ Compatible_hierarchy_options without_size_restriction() {
   return options;
 }
 
-void expect_structure(const Hierarchy& h) {
+template <class Any_hierarchy>
+void expect_structure(const Any_hierarchy& h) {
   const Hierarchy_topology& t = h.topology();
   std::size_t removals = 0;
   for (const auto& e : t.events()) removals += e.kind == Hierarchy_event::Kind::remove;
@@ -230,20 +231,59 @@ TEST(Construction, RandomSetsOfTwoToFourShapes) {
   std::printf("[ info     ] forced refinement in %zu of 300 random sets\n", forced);
 }
 
-// The flat-first order of removals builds other hierarchies by the same
-// exact tests: every one verifies, on random sets (with forced refinement)
-// as on the corpus.
-TEST(Construction, FlatFirstOrderBuildsValidHierarchiesOfRandomSets) {
-  CGAL::Random random(13);
-  Compatible_hierarchy_options options;
-  options.removal_order = Removal_order::flat_first;
-  for (int round = 0; round < 150; ++round) {
-    const auto set = random_set<Epick>(2 + round % 3, 5 + round % 20, random, round % 4 == 0 ? 20 : 0);
-    const Hierarchy h(set, options);
-    expect_structure(h);
-    expect_every_level_simple(h);
-    const Verification_result r = verify_hierarchy(h);
-    ASSERT_TRUE(r) << "round " << round << ": " << r.message();
+// The flat-first order and the greedy schedule build other hierarchies by
+// the same exact tests: every one verifies, on random sets (with forced
+// refinement) as on the corpus.
+TEST(Construction, OtherOrdersAndSchedulesBuildValidHierarchiesOfRandomSets) {
+  Compatible_hierarchy_options flat_first, greedy;
+  flat_first.removal_order = Removal_order::flat_first;
+  greedy.schedule = Removal_schedule::greedy;
+  for (const Compatible_hierarchy_options& options : {flat_first, greedy}) {
+    CGAL::Random random(13);
+    for (int round = 0; round < 150; ++round) {
+      const auto set = random_set<Epick>(2 + round % 3, 5 + round % 20, random, round % 4 == 0 ? 20 : 0);
+      const Hierarchy h(set, options);
+      expect_structure(h);
+      expect_every_level_simple(h);
+      const Verification_result r = verify_hierarchy(h);
+      ASSERT_TRUE(r) << "round " << round << ": " << r.message();
+    }
+  }
+}
+
+namespace {
+
+// The longest chain of parents, root excluded.
+std::size_t parent_chain_length(const Hierarchy_topology& t) {
+  const auto& triangles = t.triangles();
+  std::vector<std::size_t> length(triangles.size(), 0);
+  std::size_t longest = 0;
+  // Parents are at higher levels, so they come later: walk from the root down.
+  for (std::size_t k = triangles.size() - 1; k-- > 0;) {
+    const std::size_t parent = triangles[k].parent;
+    length[k] = parent == t.root() ? 1 : length[parent] + 1;
+    longest = std::max(longest, length[k]);
+  }
+  return longest;
+}
+
+}  // namespace
+
+// Rounds remove a maximal independent set a level: on the corpus, a tenth
+// of the levels or fewer, and parent chains at most half as long, as the
+// greedy schedule's.
+TEST(Construction, RoundsShortenTheChainsOfParents) {
+  Compatible_hierarchy_options greedy;
+  greedy.schedule = Removal_schedule::greedy;
+  for (const std::string& name : corpus_sets()) {
+    const auto set = load_set<Epick>(name);
+    if (set.front().size() > 2000) continue;
+    const Hierarchy rounds(set), paper(set, greedy);
+    const std::size_t chain = parent_chain_length(rounds.topology()), paper_chain = parent_chain_length(paper.topology());
+    std::printf("[ info     ] %s: %d levels, chains up to %zu (greedy: %d levels, chains up to %zu)\n", name.c_str(),
+                rounds.level_count(), chain, paper.level_count(), paper_chain);
+    EXPECT_LE(10 * rounds.level_count(), paper.level_count()) << name;
+    EXPECT_LE(2 * chain, paper_chain) << name;
   }
 }
 
@@ -275,9 +315,11 @@ TEST_P(Corpus, BothKernelsBuildValidHierarchies) {
   else
     EXPECT_GE(r.levels_checked_independently, 2);
 
+  // The exact kernel's refinement points are exact midpoints, the other's are
+  // rounded: the keys differ in the last bits, so the hierarchies may too.
   const Compatible_hierarchy_2<Epeck_hierarchy_traits> exact(load_set<Epeck>(GetParam()));
+  expect_structure(exact);
   EXPECT_TRUE(verify_hierarchy(exact));
-  EXPECT_EQ(exact.topology().triangles().size(), h.topology().triangles().size());
 }
 
 TEST_P(Corpus, SameInputGivesByteIdenticalJson) {
@@ -297,6 +339,7 @@ TEST(Construction, CapOnCreatedVerticesGivesAClearError) {
   for (int round = 0; round < 400; ++round) {
     const auto set = random_set<Epick>(3, 8 + round % 10, random);
     Compatible_hierarchy_options options = without_size_restriction();
+    options.schedule = Removal_schedule::greedy;  // which needs forced refinement more often
     if (Hierarchy(set, options).statistics().forced_refinements == 0) continue;
     options.max_created_vertices = 1;
     try {

@@ -23,10 +23,21 @@ using namespace polyblend;
 using polyblend_test::Epick;
 using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
 
-const Numeric_hierarchy& corpus_hierarchy(const std::string& set) {
-  static std::map<std::string, std::unique_ptr<Numeric_hierarchy>> cache;
-  std::unique_ptr<Numeric_hierarchy>& h = cache[set];
-  if (!h) h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set))));
+// The repair's fixtures (tests/data/repair and the blends below that
+// self-intersect) were found on hierarchies of the greedy schedule.
+Compatible_hierarchy_options greedy() {
+  Compatible_hierarchy_options options;
+  options.schedule = Removal_schedule::greedy;
+  return options;
+}
+
+const Numeric_hierarchy& corpus_hierarchy(const std::string& set,
+                                          Removal_schedule schedule = Compatible_hierarchy_options{}.schedule) {
+  static std::map<std::pair<std::string, Removal_schedule>, std::unique_ptr<Numeric_hierarchy>> cache;
+  std::unique_ptr<Numeric_hierarchy>& h = cache[{set, schedule}];
+  Compatible_hierarchy_options options;
+  options.schedule = schedule;
+  if (!h) h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set), options)));
   return *h;
 }
 
@@ -89,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(Sets, Repair_corpus, ::testing::ValuesIn(polyblend_test
 // Paper Fig. 15: a blend of simple shapes that self-intersects, and the same
 // blend with repair, which is simple and differs from it.
 TEST(Repair, SelfIntersectingBlendBecomesSimple) {
-  const Numeric_hierarchy& h = corpus_hierarchy("jet-spider-n300");
+  const Numeric_hierarchy& h = corpus_hierarchy("jet-spider-n300", Removal_schedule::greedy);
   Blender plain(h), repaired(h, Blender_options{true});
   const std::vector<double> w = {0.5, 0.5};
   const Polygon_2d before = plain.blend(w);
@@ -189,7 +200,8 @@ TEST(Repair, RandomSetsBlendToSimplePolygons) {
 TEST(Repair, UndroppableRefinementVertexPullsTowardTheHeaviestShape) {
   const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
   const Numeric_hierarchy h = make_numeric_hierarchy(Hierarchy({polyblend_test::to_kernel<Epick>(read_poly(dir + "a.poly")),
-                                                                polyblend_test::to_kernel<Epick>(read_poly(dir + "b.poly"))}));
+                                                                polyblend_test::to_kernel<Epick>(read_poly(dir + "b.poly"))},
+                                                               greedy()));
   const std::vector<double> w = {0.79048283710144462, 0.11343992014881224};
   Blender plain(h), repaired(h, Blender_options{true});
   ASSERT_FALSE(check_simple(plain.blend(w)).simple);
@@ -226,7 +238,8 @@ TEST(Repair, EveryLevelIsSimpleWithRepair) {
   const Numeric_hierarchy& h = corpus_hierarchy("jet-spider-n300");
   Blender blender(h, Blender_options{true});
   const Triangle_weights w = Triangle_weights::uniform(h, {0.5, 0.5});
-  for (int level = h.level_count(); level >= 0; level -= 37) {
+  const int stride = std::max(1, h.level_count() / 8);
+  for (int level = h.level_count(); level >= 0; level -= stride) {
     const Level_polygon p = blender.blend_level(w, level);
     EXPECT_TRUE(check_simple(p.points).simple) << "level " << level << ": " << check_simple(p.points).reason;
   }

@@ -18,11 +18,13 @@ Compatible_hierarchy_options with_size_restriction(bool on) {
   return options;
 }
 
-// Builds with an observer that checks every threshold against its previous value.
-std::size_t steps_with_monotone_thresholds(const std::vector<std::vector<Epick::Point_2>>& shapes) {
+// Builds with an observer that checks every threshold against its previous
+// value, and that it is called once a level.
+void expect_monotone_thresholds(const std::vector<std::vector<Epick::Point_2>>& shapes, Removal_schedule schedule) {
   std::vector<double> previous;
-  std::size_t steps = 0;
+  int steps = 0;
   Compatible_hierarchy_options options;
+  options.schedule = schedule;
   options.size_thresholds_observer = [&](const std::vector<double>& thresholds) {
     if (!previous.empty())
       for (std::size_t s = 0; s < thresholds.size(); ++s) EXPECT_GE(thresholds[s], previous[s]) << "step " << steps;
@@ -31,16 +33,18 @@ std::size_t steps_with_monotone_thresholds(const std::vector<std::vector<Epick::
   };
   const Hierarchy h(shapes, options);
   EXPECT_TRUE(verify_hierarchy(h));
-  return steps;
+  EXPECT_EQ(steps, h.level_count() - 1);  // no step makes the root
 }
 
 }  // namespace
 
 TEST(Size_restriction, ThresholdsNeverDecrease) {
-  for (const char* set : {"paper-bird-donkey-n200", "animals-fa-fish-dove-crow-n200", "letters-M-5fonts-n120"})
-    EXPECT_GT(steps_with_monotone_thresholds(load_set<Epick>(set)), 100u) << set;
-  CGAL::Random random(4);
-  for (int round = 0; round < 50; ++round) steps_with_monotone_thresholds(random_set<Epick>(3, 10 + round, random));
+  for (const Removal_schedule schedule : {Removal_schedule::greedy, Removal_schedule::rounds}) {
+    for (const char* set : {"paper-bird-donkey-n200", "animals-fa-fish-dove-crow-n200", "letters-M-5fonts-n120"})
+      expect_monotone_thresholds(load_set<Epick>(set), schedule);
+    CGAL::Random random(4);
+    for (int round = 0; round < 50; ++round) expect_monotone_thresholds(random_set<Epick>(3, 10 + round, random), schedule);
+  }
 }
 
 TEST(Size_restriction, StronglyDifferentShapesGetMoreTriangles) {

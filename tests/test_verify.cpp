@@ -55,8 +55,10 @@ TEST(Verify, MovedPointIsCaught) {
     auto points = h.all_points();
     const Point &u = points[1][tri.base[0]], &v = points[1][tri.detail], &w = points[1][tri.base[1]];
     const Point inside((u.x() + v.x() + w.x()) / 3, (u.y() + v.y() + w.y()) / 3);
-    // Move the vertex removed last (alive during every earlier removal)...
-    const Vertex_id moved = t.triangles()[t.triangles().size() - 2].detail;
+    // Move the input vertex removed last (alive during every earlier removal)...
+    Vertex_id moved = 0;
+    for (const Hierarchy_triangle& later : t.triangles())
+      if (later.detail < t.input_vertex_count() && later.level < t.level_count()) moved = later.detail;
     if (moved == tri.detail || moved == tri.base[0] || moved == tri.base[1]) continue;
     points[1][moved] = inside;
     // ...unless that breaks level 0 already.
@@ -86,7 +88,10 @@ TEST(Verify, NonSimpleLevelZeroIsCaught) {
 TEST(Verify, SwappedEventsAreCaught) {
   const Hierarchy_topology& t = bird_donkey().topology();
   auto events = t.events();
-  std::swap(events[5], events[40]);
+  // Event 5 swapped with the first event two or more levels above it.
+  std::size_t later = 6;
+  while (events[later].level < events[5].level + 2) ++later;
+  std::swap(events[5], events[later]);
   const Verification_result r = verify(with_events(t, events), bird_donkey().all_points());
   ASSERT_FALSE(r);
   EXPECT_EQ(r.event, 5u) << r.message();

@@ -55,10 +55,18 @@ void expect_same_polygon(const Polygon_2d& actual, const Polygon_2d& expected) {
   }
 }
 
+// The repair's fixtures were found on hierarchies of the greedy schedule.
+polyblend::cli::Construction_flags greedy() {
+  polyblend::cli::Construction_flags flags;
+  flags.schedule = polyblend::Removal_schedule::greedy;
+  return flags;
+}
+
 // The library's own hierarchy of a session's shapes.
-polyblend::Numeric_hierarchy library_hierarchy(const Spec_session& session) {
+polyblend::Numeric_hierarchy library_hierarchy(const Spec_session& session,
+                                               const polyblend::cli::Construction_flags& flags = {}) {
   const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
-  return polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes));
+  return polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes, flags.options()));
 }
 
 json post(const Running_server& server, const std::string& path, const json& body, int expected_status = 200) {
@@ -100,9 +108,9 @@ TEST_F(View_server_set, BlendIsTheLibrarysBlendBitForBit) {
 // self-intersecting blend comes back simple.
 TEST(View_server, RepairIsTheLibrarysRepairedBlend) {
   const std::vector<std::string> files = polyblend_test::set_files("jet-spider-n300");
-  Spec_session session(polyblend::cli::uniform_spec(files, 300), polyblend::cli::read_shapes(files), {});
+  Spec_session session(polyblend::cli::uniform_spec(files, 300), polyblend::cli::read_shapes(files), greedy());
   Running_server server(session);
-  const polyblend::Numeric_hierarchy h = library_hierarchy(session);
+  const polyblend::Numeric_hierarchy h = library_hierarchy(session, greedy());
   const std::vector<double> weights{0.5, 0.5};
   ASSERT_FALSE(polyblend::check_simple(polyblend::blend(h, weights)).simple);
   const json answer = post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}});
@@ -119,9 +127,9 @@ TEST(View_server, RepairIsTheLibrarysRepairedBlend) {
 TEST(View_server, RepairAnswerSaysHowFarTheLastResortPulled) {
   const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
   const std::vector<std::string> files = {dir + "a.poly", dir + "b.poly"};
-  Spec_session session(polyblend::cli::uniform_spec(files, 25), polyblend::cli::read_shapes(files), {});
+  Spec_session session(polyblend::cli::uniform_spec(files, 25), polyblend::cli::read_shapes(files), greedy());
   Running_server server(session);
-  const polyblend::Numeric_hierarchy h = library_hierarchy(session);
+  const polyblend::Numeric_hierarchy h = library_hierarchy(session, greedy());
   const std::vector<double> weights{0.79048283710144462, 0.11343992014881224};
   polyblend::Blender blender(h, polyblend::Blender_options{true});
   const json answer = post(server, "/api/blend", {{"weights", {weights}}, {"repair", true}});

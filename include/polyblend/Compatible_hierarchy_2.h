@@ -36,10 +36,29 @@ enum class Removal_order {
   flat_first,
 };
 
+/// How the removals follow one another, and which share a level
+/// (doc/hierarchy.md, Rounds). Either way the removals of a level are of
+/// vertices not adjacent when removed, each passing the exact removal test.
+enum class Removal_schedule {
+  /// Paper 4: always the vertex first in the removal order, one a level
+  /// with those of the same key that are not adjacent to it (paper Fig. 4b;
+  /// in practice refinement vertices at pi).
+  greedy,
+  /// In rounds: a level removes, in the removal order, every vertex not
+  /// adjacent to one removed at that level, a maximal independent set. The
+  /// chains of parent triangles, along which the blend's
+  /// orientation errors add up, are then about ten times shorter, and blends
+  /// are simpler, flatter in area and closer to linear (doc/quality.md);
+  /// articulated motion loses some length (doc/blending.md).
+  rounds,
+};
+
 /// Optional settings of the construction.
 struct Compatible_hierarchy_options {
   /// The order of removals.
   Removal_order removal_order = Removal_order::angle_vector;
+  /// How the removals follow one another.
+  Removal_schedule schedule = Removal_schedule::rounds;
   /// The size restriction of paper 5.2: before a removal, split the removed
   /// vertex's incident edges that are longer than the per-shape threshold.
   bool size_restriction = true;

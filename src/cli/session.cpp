@@ -26,6 +26,12 @@ void Construction_flags::add_to(CLI::App* sub) {
                   "angle (default: sharpest corners first, paper Eq. 1) or flat (flattest triangles first; better on "
                   "similar shapes)")
       ->transform(CLI::CheckedTransformer(orders));
+  const std::map<std::string, Removal_schedule> schedules = {{"rounds", Removal_schedule::rounds},
+                                                             {"greedy", Removal_schedule::greedy}};
+  sub->add_option("--schedule", schedule,
+                  "rounds (default: each round removes a maximal independent set of vertices) or greedy (always "
+                  "the first vertex in the removal order, paper 4)")
+      ->transform(CLI::CheckedTransformer(schedules));
   sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
   sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
       ->check(CLI::NonNegativeNumber);
@@ -52,6 +58,7 @@ void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
 Compatible_hierarchy_options Construction_flags::options() const {
   Compatible_hierarchy_options o;
   o.removal_order = removal_order;
+  o.schedule = schedule;
   o.size_restriction = !no_size_restriction;
   if (d_max >= 0) o.d_max = d_max;
   o.max_created_vertices = max_created;

@@ -40,11 +40,13 @@ std::function<void(std::size_t, std::size_t)> progress_display(const char* what)
 /// The construction settings shared by every command that builds hierarchies.
 struct Construction_flags {
   Removal_order removal_order = Removal_order::angle_vector;
+  Removal_schedule schedule = Removal_schedule::rounds;
   bool no_size_restriction = false;
   double d_max = -1;
   std::size_t max_created = 0;
 
-  /// Adds --no-size-restriction, --dmax and --max-created to `sub`.
+  /// Adds --removal-order, --schedule, --no-size-restriction, --dmax and
+  /// --max-created to `sub`.
   void add_to(CLI::App* sub);
   /// The construction options these flags ask for.
   Compatible_hierarchy_options options() const;

@@ -241,8 +241,17 @@ class Hierarchy_builder {
       remove(chosen->v);
     else
       cut_corner();
-    if (chosen) remove_equal_angle_vectors(chosen->key);
+    if (chosen) remove_more_at_level(chosen->key);
     ++level_;
+    carry_trailing_insertions();
+  }
+
+  // An insertion belongs to the level of the removal that follows it: splits
+  // made for a vertex that then proved blocked, after the level's last
+  // removal, belong to the next level.
+  void carry_trailing_insertions() {
+    for (auto e = events_.rbegin(); e != events_.rend() && e->kind == Hierarchy_event::Kind::insert; ++e)
+      e->level = level_;
   }
 
   // Pops candidates until one can be removed (after refining its edges for
@@ -259,20 +268,24 @@ class Hierarchy_builder {
     return std::nullopt;
   }
 
-  // Vertices whose angle vector equals the removed one's (in practice
-  // refinement vertices at pi) share its level when they are removable and
-  // not adjacent to a vertex removed in this step (paper Fig. 4b).
-  void remove_equal_angle_vectors(const std::vector<double>& key) {
+  // More removals at this level, in key order, each of a removable vertex
+  // not adjacent to one removed at this level. Under Removal_schedule::greedy
+  // only vertices with the first removal's key that need no split (in
+  // practice refinement vertices at pi, paper Fig. 4b); under
+  // Removal_schedule::rounds every such vertex, after its split for size.
+  void remove_more_at_level(const std::vector<double>& key) {
+    const bool rounds = options_.schedule == Removal_schedule::rounds;
     std::vector<Entry> deferred;
-    while (state_.ring().size() > 3 && top_is_current() && heap_.top().key == key) {
+    while (state_.ring().size() > 3 && top_is_current() && (rounds || heap_.top().key == key)) {
       Entry e = heap_.top();
       heap_.pop();
       const Vertex_id v = e.v;
       const bool adjacent = touched_at_[v] == level_;
-      if (adjacent || (options_.size_restriction && needs_split(v))) {
+      if (adjacent || (!rounds && options_.size_restriction && needs_split(v))) {
         deferred.push_back(std::move(e));
         continue;
       }
+      if (rounds && options_.size_restriction) refine_for_size(v);
       const auto blocker = state_.removal_blocker(v).second;
       if (blocker != no_vertex) {
         blocked_by_[blocker].push_back(v);
