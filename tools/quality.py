@@ -39,8 +39,9 @@ from each shape to the next, in file order, with the default construction (size 
   toward the heaviest shape in one frame; *frames left unplaced*: repaired frames that the placement could not
   move without making close edges meet in doubles, left where the paper's placement puts them.
 
-*default* is `--triangle-blend frame --placement fit`; *paper* is `--triangle-blend paper --placement paper`,
-the method of the paper (doc/blending.md); *flat first* is the default blend on a hierarchy built with
+*default* is `--triangle-blend frame --placement fit` on the default hierarchy (`--schedule rounds`); *paper* is
+`--triangle-blend paper --placement paper`, the paper's blend and placement (doc/blending.md) on the same hierarchy;
+doc/hierarchy.md (Rounds) compares the default with the paper's greedy schedule; *flat first* is the default blend on a hierarchy built with
 `--removal-order flat` (doc/hierarchy.md). The peers, flubber 0.4.2 and GSAP 3.15.1's MorphSVGPlugin (npm,
 run by node, MorphSVG on a jsdom document), morph each pair of consecutive shapes on the same schedule with
 their defaults (tools/peers.py); they match and resample the outlines themselves, so only their simple frames
