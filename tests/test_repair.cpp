@@ -5,6 +5,7 @@
 #include <polyblend/Blender.h>
 #include <polyblend/Compatible_hierarchy_2.h>
 #include <polyblend/check_simple.h>
+#include <polyblend/shape_measures.h>
 
 #include <gtest/gtest.h>
 
@@ -56,24 +57,38 @@ bool same_bits(const Polygon_2d& a, const Polygon_2d& b) {
 
 class Repair_corpus : public ::testing::TestWithParam<std::string> {};
 
-// The guarantee: with repair, every frame of a morph is simple (exact check).
+// The RMS distance between the points of a and b over a's bounding-box diagonal.
+double rms_distance_over_diagonal(const Polygon_2d& a, const Polygon_2d& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i].x - b[i].x) * (a[i].x - b[i].x) + (a[i].y - b[i].y) * (a[i].y - b[i].y);
+  return std::sqrt(sum / static_cast<double>(a.size())) / bounding_box_diagonal(a);
+}
+
+// The guarantee: with repair, every frame of a morph is simple (exact
+// check). And the repair stays close: over the morph, the repaired output
+// is on average within 1% of the diagonal (RMS) of the unrepaired blend.
 TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
   const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
   Blender plain(h), repaired(h, Blender_options{true});
   int plain_simple = 0, needed_repair = 0;
+  double moved = 0;
   for (std::size_t k = 0; k < 101; ++k) {
     const std::vector<double> w = morph_through_shapes(h.shape_count(), k, 101);
-    const bool was_simple = check_simple(plain.blend(w)).simple;
+    const Polygon_2d unrepaired = plain.blend(w);
+    const bool was_simple = check_simple(unrepaired).simple;
     plain_simple += was_simple;
-    const Simplicity_report report = check_simple(repaired.blend(w));
+    const Polygon_2d& out = repaired.blend(w);
+    moved += rms_distance_over_diagonal(unrepaired, out) / 101;
+    const Simplicity_report report = check_simple(out);
     EXPECT_TRUE(report.simple) << "frame " << k << ": " << report.reason << "; " << describe(repaired.repair_report());
     EXPECT_TRUE(repaired.repair_report().simple) << "frame " << k;
     EXPECT_EQ(repaired.repair_report().drops_forced, 0u) << "frame " << k << " needed the last resort";
     EXPECT_EQ(repaired.repair_report().repaired, !was_simple) << "frame " << k;
     needed_repair += repaired.repair_report().repaired;
   }
-  std::printf("[ info     ] %s: %d of 101 frames simple without repair, %d repaired\n", GetParam().c_str(),
-              plain_simple, needed_repair);
+  std::printf("[ info     ] %s: %d of 101 frames simple without repair, %d repaired, moved %.3f%% (RMS)\n",
+              GetParam().c_str(), plain_simple, needed_repair, 100 * moved);
+  EXPECT_LE(moved, 0.01);
 }
 
 // A frame that was simple comes back unchanged, bit for bit.
