@@ -46,10 +46,10 @@ enum class Removal_schedule {
   greedy,
   /// In rounds: a level removes, in the removal order, every vertex not
   /// adjacent to one removed at that level, a maximal independent set. The
-  /// chains of parent triangles, along which the blend's
-  /// orientation errors add up, are then about ten times shorter, and blends
-  /// are simpler, flatter in area and closer to linear (doc/quality.md);
-  /// articulated motion loses some length (doc/blending.md).
+  /// chains of parent triangles, along which the blend's orientation errors
+  /// add up, are then three to nine times shorter on the corpus, and blends
+  /// are simpler, closer in area to the inputs and closer to linear
+  /// (doc/hierarchy.md, Rounds); articulated motion loses some length.
   rounds,
 };
 

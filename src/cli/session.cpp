@@ -19,19 +19,25 @@ std::function<void(std::size_t, std::size_t)> progress_display(const char* what)
   };
 }
 
+namespace {
+
+// An option that takes one of `choices` by its name.
+template <class Enum>
+void add_choice(CLI::App* sub, const std::string& name, Enum& value, const std::map<std::string, Enum>& choices,
+                const std::string& help) {
+  sub->add_option(name, value, help)->transform(CLI::CheckedTransformer(choices));
+}
+
+}  // namespace
+
 void Construction_flags::add_to(CLI::App* sub) {
-  const std::map<std::string, Removal_order> orders = {{"angle", Removal_order::angle_vector},
-                                                       {"flat", Removal_order::flat_first}};
-  sub->add_option("--removal-order", removal_order,
-                  "angle (default: sharpest corners first, paper Eq. 1) or flat (flattest triangles first; better on "
-                  "similar shapes)")
-      ->transform(CLI::CheckedTransformer(orders));
-  const std::map<std::string, Removal_schedule> schedules = {{"rounds", Removal_schedule::rounds},
-                                                             {"greedy", Removal_schedule::greedy}};
-  sub->add_option("--schedule", schedule,
-                  "rounds (default: each round removes a maximal independent set of vertices) or greedy (always "
-                  "the first vertex in the removal order, paper 4)")
-      ->transform(CLI::CheckedTransformer(schedules));
+  add_choice(sub, "--removal-order", removal_order,
+             {{"angle", Removal_order::angle_vector}, {"flat", Removal_order::flat_first}},
+             "angle (default: sharpest corners first, paper Eq. 1) or flat (flattest triangles first; better on "
+             "similar shapes)");
+  add_choice(sub, "--schedule", schedule, {{"rounds", Removal_schedule::rounds}, {"greedy", Removal_schedule::greedy}},
+             "rounds (default: each round removes a maximal independent set of vertices) or greedy (always the "
+             "first vertex in the removal order, paper 4)");
   sub->add_flag("--no-size-restriction", no_size_restriction, "Do not refine edges for size (paper 5.2)");
   sub->add_option("--dmax", d_max, "Use this d_max instead of the largest turning-function distance")
       ->check(CLI::NonNegativeNumber);
@@ -41,16 +47,13 @@ void Construction_flags::add_to(CLI::App* sub) {
 }
 
 void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
-  const std::map<std::string, Triangle_blend> blends = {{"frame", Triangle_blend::frame}, {"paper", Triangle_blend::paper}};
-  const std::map<std::string, Placement> placements = {
-      {"fit", Placement::fit_to_inputs}, {"linear", Placement::fit_to_linear}, {"paper", Placement::paper}};
-  sub->add_option("--triangle-blend", options.triangle_blend,
-                  "frame (default: base length and apex coordinates averaged) or paper (edge lengths, paper 6.2)")
-      ->transform(CLI::CheckedTransformer(blends));
-  sub->add_option("--placement", options.placement,
-                  "fit (default: the mean of the rigid fits to the inputs), linear (the rigid fit to the linear "
-                  "blend) or paper (the root's blended place)")
-      ->transform(CLI::CheckedTransformer(placements));
+  add_choice(sub, "--triangle-blend", options.triangle_blend,
+             {{"frame", Triangle_blend::frame}, {"paper", Triangle_blend::paper}},
+             "frame (default: base length and apex coordinates averaged) or paper (edge lengths, paper 6.2)");
+  add_choice(sub, "--placement", options.placement,
+             {{"fit", Placement::fit_to_inputs}, {"linear", Placement::fit_to_linear}, {"paper", Placement::paper}},
+             "fit (default: the mean of the rigid fits to the inputs), linear (the rigid fit to the linear blend) or "
+             "paper (the root's blended place)");
   if (with_repair)
     sub->add_flag("--repair", options.repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
 }
