@@ -512,11 +512,12 @@ void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end
   }
 }
 
-// As reconstruct_slots, a triangle at a time in slot order, with the repair
-// after each.
+// As reconstruct_slots, a level at a time in slot order, with the repair
+// after each level.
 template <bool traced, class Count>
 void Blender::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
   const Numeric_hierarchy& h = *hierarchy_;
+  const auto& triangles = h.topology().triangles();
   for (std::size_t first = 0; first < end; first += block) {
     const std::size_t size = std::min(block, end - first);
     blend_block(f, n, first, size);
@@ -527,10 +528,14 @@ void Blender::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::s
       repair_->start(state_.data(), internal::heaviest_shape(h.shape_count(), f.shape, 2), report_);
       lo = 1;
     }
-    for (; lo < size; ++lo) {
-      repair_->begin_triangle(first + lo, state_.data());
-      place_slots<traced, true>(f, first, lo, lo + 1, trace);
-      repair_->end_triangle(first + lo, state_.data(), report_);
+    while (lo < size) {
+      const int level = triangles[h.order_[first + lo]].level;
+      const std::size_t level_end = h.level_first_slot_[level - 1];
+      const std::size_t hi = std::min(size, level_end - first);
+      if (first + lo == h.level_first_slot_[level]) repair_->begin_level(level, state_.data());
+      place_slots<traced, true>(f, first, lo, hi, trace);
+      if (first + hi == level_end) repair_->end_level(level, state_.data(), report_);
+      lo = hi;
     }
   }
   repair_->finish(state_.data(), report_);

@@ -36,8 +36,8 @@ constexpr int slide_grid = 64;
 constexpr int pull_grid = 64;
 constexpr int pull_bisection_steps = 16;
 
-// What the reconstruction of one triangle changes (a step of the repair).
-struct Step_plan {
+// What the reconstruction of one level changes.
+struct Level_plan {
   std::vector<Vertex_id> bases;                  // the base vertices, each once
   std::vector<std::array<Vertex_id, 3>> details;  // detail vertex, base start, base end
   std::vector<std::array<std::size_t, 2>> detail_bases;  // per detail: its base vertices' indices in `bases`
@@ -48,16 +48,16 @@ struct Step_plan {
 
 struct Level_repair::Engine {
   const Numeric_hierarchy& h;
-  std::vector<Step_plan> plans;  // by slot: one triangle each
+  std::vector<Level_plan> plans;  // by level
   double* state = nullptr;
   std::size_t heaviest = 0;  // the shape of the last resort
-  // The polygon so far: a ring over vertex ids, its edges in an R-tree.
+  // The level polygon: a ring over vertex ids, its edges in an R-tree.
   std::vector<Vertex_id> next, prev;
   std::vector<Box> box;  // of the edge that starts at each id
   bgi::rtree<Indexed_edge, bgi::quadratic<16>> edges;
   std::size_t size = 0;
   std::vector<Vertex_id> deferred;  // inserted vertices whose drop would have broken the polygon
-  // The detail vertices of the step still at their fallback, and the base
+  // The detail vertices of the level still at their fallback, and the base
   // edge each was put on (its two ends' positions then).
   std::vector<char> fresh;
   std::vector<std::array<Point_2d, 2>> fresh_base;
@@ -69,8 +69,8 @@ struct Level_repair::Engine {
   std::vector<char> guarded;
   bgi::rtree<Indexed_edge, bgi::quadratic<16>> shadows;
   std::vector<Vertex_id> unguarded;  // alive inserted vertices whose shadows are not guarded (yet)
-  std::vector<Vertex_id> touched;    // vertices whose shadows the step's fallback changed
-  // Per step: the base vertices' positions before it, the movers of a pull-back.
+  std::vector<Vertex_id> touched;    // vertices whose shadows the level's fallback changed
+  // Per level: the base vertices' positions before it, the movers of a pull-back.
   std::vector<Point_2d> before;
   std::vector<Vertex_id> movers;
   std::vector<Point_2d> fallback, target;
@@ -81,7 +81,7 @@ struct Level_repair::Engine {
 
   explicit Engine(const Numeric_hierarchy& hierarchy)
       : h(hierarchy),
-        plans(hierarchy.triangle_count()),
+        plans(hierarchy.level_count() + 1),
         next(hierarchy.topology().vertex_count(), none),
         prev(next.size(), none),
         box(next.size()),
@@ -91,26 +91,20 @@ struct Level_repair::Engine {
         guarded(next.size(), 0),
         mover_of(next.size(), npos) {
     const auto& triangles = h.topology().triangles();
-    for (std::size_t t = 0; t < h.topology().root(); ++t) {
+    std::vector<int> listed_at(next.size(), -1);  // the level whose bases list a vertex
+    std::vector<std::size_t> listed_as(next.size());  // and its index there
+    for (std::size_t t : h.reconstruction_order()) {
       const Hierarchy_triangle& tri = triangles[t];
-      Step_plan& plan = plans[h.slot(t)];
+      if (t == h.topology().root()) continue;
+      Level_plan& plan = plans[tri.level];
       plan.details.push_back({tri.detail, tri.base[0], tri.base[1]});
-      plan.bases = {tri.base[0], tri.base[1]};
-      plan.detail_bases.push_back({0, 1});
+      for (Vertex_id b : tri.base)
+        if (listed_at[b] != tri.level) listed_at[b] = tri.level, listed_as[b] = plan.bases.size(), plan.bases.push_back(b);
+      plan.detail_bases.push_back({listed_as[tri.base[0]], listed_as[tri.base[1]]});
     }
-    // Reconstruction undoes the events in reverse: an insertion right after
-    // the removal that follows it (triangle k is the k-th removal).
     const auto& events = h.topology().events();
-    std::size_t removals = 0;
-    std::vector<Vertex_id> pending;
-    for (const Hierarchy_event& e : events) {
-      if (e.kind == Hierarchy_event::Kind::insert) {
-        pending.push_back(e.vertex);
-        continue;
-      }
-      plans[h.slot(removals++)].drops.assign(pending.rbegin(), pending.rend());
-      pending.clear();
-    }
+    for (auto e = events.rbegin(); e != events.rend(); ++e)
+      if (e->kind == Hierarchy_event::Kind::insert) plans[e->level].drops.push_back(e->vertex);
   }
 
   Point_2d at(Vertex_id v) const { return {state[2 * v], state[2 * v + 1]}; }
@@ -193,7 +187,7 @@ struct Level_repair::Engine {
       unguarded.push_back(v);
     }
   }
-  // Where the step's fallback changed the ring, and for the shadows that
+  // Where the level's fallback changed the ring, and for the shadows that
   // were not clear before: guarded exactly where clear.
   void guard_clear_shadows() {
     for (Vertex_id v : touched)
@@ -328,19 +322,19 @@ struct Level_repair::Engine {
     return pulled;
   }
 
-  // ----- the changes of a step -------------------------------------------------
+  // ----- the changes of a level ------------------------------------------------
 
-  // Every change of a step starts from its fallback, where the polygon is
-  // the one before the step: the base vertices where they were, each detail
+  // Every change of a level starts from its fallback, where the polygon is
+  // the one before the level: the base vertices where they were, each detail
   // vertex on the midpoint of its base edge (or on the deferred inserted
-  // vertex it takes over). The step's inserted vertices are dropped there
+  // vertex it takes over). The level's inserted vertices are dropped there
   // if that keeps the polygon simple, or sliding a detail vertex beside them
   // along its base edge lets it, and deferred otherwise; the edges the
   // drops leave are then kept simple with the rest. Then the base vertices
   // move to their placed mean, the detail vertices following their base
   // edges' midpoints, and are pulled back as far as needed; then the detail
   // vertices move to their placed positions and are pulled back likewise.
-  void repair_step(const Step_plan& plan, Repair_report& report) {
+  void repair_level(const Level_plan& plan, Repair_report& report) {
     std::vector<Point_2d> placed_bases(plan.bases.size()), placed_details(plan.details.size());
     for (std::size_t k = 0; k < plan.bases.size(); ++k) {
       placed_bases[k] = at(plan.bases[k]);
@@ -385,7 +379,7 @@ struct Level_repair::Engine {
   }
 
   void clear_movers() { movers.clear(), fallback.clear(), target.clear(); }
-  // A vertex already dropped in this step just takes its target.
+  // A vertex already dropped at this level just takes its target.
   void add_mover(Vertex_id v, const Point_2d& from, const Point_2d& to) {
     if (next[v] == none) return set(v, to);
     movers.push_back(v), fallback.push_back(from), target.push_back(to);
@@ -393,7 +387,7 @@ struct Level_repair::Engine {
 
   // Puts each detail vertex in between its base vertices, at its fallback.
   // Returns which ones took a deferred inserted vertex's place.
-  std::vector<char> insert_details_at_fallback(const Step_plan& plan, Repair_report& report) {
+  std::vector<char> insert_details_at_fallback(const Level_plan& plan, Repair_report& report) {
     std::vector<char> taken_over(plan.details.size(), 0);
     for (std::size_t k = 0; k < plan.details.size(); ++k) {
       const auto& [v, u, w] = plan.details[k];
@@ -444,7 +438,7 @@ struct Level_repair::Engine {
 
   // A drop blocked at the fallback can often go when a detail vertex just
   // put next to x slides along its base edge: toward x, the pocket between
-  // x's edges and its shortcut shrinks toward the one before the step;
+  // x's edges and its shortcut shrinks toward the one before the level;
   // elsewhere on the edge, the shortcut may pass what blocked it.
   bool drop_after_sliding(Vertex_id x) {
     for (const bool after : {true, false}) {
@@ -691,16 +685,16 @@ void Level_repair::start(double* state, std::size_t heaviest, Repair_report& rep
     if (e.inserted(a)) e.unguarded.push_back(a);
 }
 
-void Level_repair::begin_triangle(std::size_t slot, const double* state) {
+void Level_repair::begin_level(int level, const double* state) {
   Engine& e = *engine_;
   e.before.clear();
-  for (Vertex_id v : e.plans[slot].bases) e.before.push_back({state[2 * v], state[2 * v + 1]});
+  for (Vertex_id v : e.plans[level].bases) e.before.push_back({state[2 * v], state[2 * v + 1]});
 }
 
-void Level_repair::end_triangle(std::size_t slot, double* state, Repair_report& report) {
+void Level_repair::end_level(int level, double* state, Repair_report& report) {
   Engine& e = *engine_;
   e.state = state;
-  e.repair_step(e.plans[slot], report);
+  e.repair_level(e.plans[level], report);
 }
 
 void Level_repair::finish(double* state, Repair_report& report) {
