@@ -62,12 +62,20 @@ void register_corpus_benchmarks() {
     const Shapes& shapes = *inputs.back();
     hierarchies.push_back(std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes))));
     const Numeric_hierarchy& h = *hierarchies.back();
+    // The paper's greedy schedule: the baseline of the default rounds.
+    Compatible_hierarchy_options greedy;
+    greedy.schedule = Removal_schedule::greedy;
+    hierarchies.push_back(
+        std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes, greedy))));
+    const Numeric_hierarchy& greedy_h = *hierarchies.back();
     benchmark::RegisterBenchmark(("BM_construct/" + name).c_str(), construct, std::cref(shapes), true)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_construct_plain/" + name).c_str(), construct, std::cref(shapes), false)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_blend_paper/" + name).c_str(), blend_frame_paper, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend_greedy_hierarchy/" + name).c_str(), blend_frame, std::cref(greedy_h))
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_linear_blend/" + name).c_str(), linear_blend_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);

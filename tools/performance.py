@@ -58,14 +58,20 @@ def main():
              f"Machine: {machine()}.", ""]
 
     lines += ["## Blending: one frame, hierarchical against linear", "",
-              "| set | triangles | blend (us) | linear (us) | ratio |", "|---|---|---|---|---|"]
+              "`BM_blend`: the default (frame blend, fit placement, rounds hierarchy); `BM_blend_paper`: the "
+              "paper's blend and placement on the same hierarchy; `BM_blend_greedy_hierarchy`: the default blend "
+              "on the greedy schedule's hierarchy (doc/hierarchy.md, Rounds):", "",
+              "| set | triangles | blend (us) | paper's blend (us) | greedy hierarchy: triangles, blend (us) | "
+              "linear (us) | blend / linear | blend / greedy |", "|---|---|---|---|---|---|---|---|"]
     for name, b in sorted(results.items()):
         if not name.startswith("BM_blend/"):
             continue
         s = name.split("/", 1)[1]
-        linear = results["BM_linear_blend/" + s]
-        lines.append(f"| {s} | {int(b['triangles'])} | {microseconds(b):.2f} | {microseconds(linear):.3f} | "
-                     f"{microseconds(b) / microseconds(linear):.0f}x |")
+        linear, paper = results["BM_linear_blend/" + s], results["BM_blend_paper/" + s]
+        greedy = results["BM_blend_greedy_hierarchy/" + s]
+        lines.append(f"| {s} | {int(b['triangles'])} | {microseconds(b):.2f} | {microseconds(paper):.2f} | "
+                     f"{int(greedy['triangles'])}, {microseconds(greedy):.2f} | {microseconds(linear):.3f} | "
+                     f"{microseconds(b) / microseconds(linear):.0f}x | {microseconds(b) / microseconds(greedy):.2f}x |")
 
     lines += ["", "## Blending with self-intersection repair", "",
               "Frames that need no repair (the animation's simple frames), with repair off and on, and a "
