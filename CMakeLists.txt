@@ -54,6 +54,7 @@ add_library(polyblend
   src/Level_repair.cpp
   src/io/wkt_reader.cpp
   src/io/svg_path.cpp
+  src/io/shape_file.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC

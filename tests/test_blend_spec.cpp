@@ -6,6 +6,9 @@
 #include <polyblend/Blender.h>
 #include <polyblend/Weight_field.h>
 #include <polyblend/io/blend_spec.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/io/shape_file.h>
+#include <polyblend/io/wkt.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -69,6 +72,30 @@ std::string refusal(const std::string& text) {
 }
 
 std::string refusal(const Json& spec) { return refusal(spec.dump(2)); }
+
+// A spec may name shapes in any format the library reads: the vertex count
+// check reads .wkt and .svg files as such, and read_shape_file gives the
+// same points as the .poly they were written from.
+TEST(BlendSpec, ShapesMayBeWktOrSvg) {
+  const fs::path dir = test_directory();
+  const Polygon_2d cat = read_poly(set_dir + "ph-cat.poly"), horse = read_poly(set_dir + "ph-horse.poly");
+  std::ofstream(dir / "cat.wkt") << to_wkt(cat) << "\n";
+  std::ostringstream d;
+  // SVG's y axis points down; the reader turns it up.
+  for (std::size_t i = 0; i < horse.size(); ++i)
+    d << (i == 0 ? "M " : " L ") << format_double(horse[i].x) << " " << format_double(-horse[i].y);
+  std::ofstream(dir / "horse.svg") << "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"" << d.str() << " Z\"/></svg>\n";
+  Json spec = valid_spec();
+  spec["shapes"][1] = (dir / "cat.wkt").string();
+  spec["shapes"][2] = (dir / "horse.svg").string();
+  const Blend_spec read = read_blend_spec(write_file(dir, spec.dump()).string());
+  ASSERT_EQ(read.shapes.size(), 3u);
+  EXPECT_EQ(read_shape_file(read.shapes[1]), cat);
+  EXPECT_EQ(read_shape_file(read.shapes[2]), horse);
+  std::ofstream(dir / "horse.txt") << "not a shape\n";
+  spec["shapes"][2] = (dir / "horse.txt").string();
+  EXPECT_EQ(refusal(spec), "horse.txt: unknown shape format '.txt' (expected .poly, .wkt or .svg)");
+}
 
 TEST(BlendSpec, ReadsAValidSpec) {
   const fs::path path = write_file(test_directory(), valid_spec().dump());

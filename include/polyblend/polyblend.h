@@ -18,6 +18,7 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/png.h>
 #include <polyblend/io/poly.h>
+#include <polyblend/io/shape_file.h>
 #include <polyblend/io/svg.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/text_file.h>

@@ -1,8 +1,6 @@
 #include "shape_files.h"
 
-#include <polyblend/io/poly.h>
-#include <polyblend/io/svg_path.h>
-#include <polyblend/io/wkt.h>
+#include <polyblend/io/shape_file.h>
 #include <polyblend/resample.h>
 
 #include <algorithm>
@@ -23,17 +21,7 @@ std::string stem_of(const std::string& path) {
 
 std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
   std::vector<Polygon_2d> shapes;
-  for (const std::string& path : paths) {
-    const std::string extension = extension_of(path);
-    if (extension == ".poly")
-      shapes.push_back(read_poly(path));
-    else if (extension == ".wkt")
-      shapes.push_back(read_wkt_polygon(path));
-    else if (extension == ".svg")
-      shapes.push_back(read_svg_file(path));
-    else
-      throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
-  }
+  for (const std::string& path : paths) shapes.push_back(read_shape_file(path));
   return shapes;
 }
 

@@ -2,7 +2,7 @@
 #include <polyblend/internal/weight_rules.h>
 #include <polyblend/limits.h>
 #include <polyblend/io/text_file.h>
-#include <polyblend/io/poly.h>
+#include <polyblend/io/shape_file.h>
 
 #include <algorithm>
 #include <cctype>
@@ -269,7 +269,7 @@ void read_parameters(const Reader& r, const Json& root, Blend_spec& spec) {
 std::size_t read_vertex_count(const Reader& r, const std::vector<std::string>& shapes) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const std::size_t n = read_poly(shapes[i]).size();
+    const std::size_t n = read_shape_file(shapes[i]).size();
     if (i > 0 && n != count)
       r.fail(element("shapes", i), json_string(shapes[i]) + " has " + std::to_string(n) + " vertices, shapes[0] has " +
                                        std::to_string(count));

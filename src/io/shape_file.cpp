@@ -1,0 +1,20 @@
+#include <polyblend/io/shape_file.h>
+
+#include <polyblend/Invalid_input.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/io/svg_path.h>
+#include <polyblend/io/wkt.h>
+
+#include <filesystem>
+
+namespace polyblend {
+
+Polygon_2d read_shape_file(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".poly") return read_poly(path);
+  if (extension == ".wkt") return read_wkt_polygon(path);
+  if (extension == ".svg") return read_svg_file(path);
+  throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
+}
+
+}  // namespace polyblend
