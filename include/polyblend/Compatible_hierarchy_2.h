@@ -47,7 +47,7 @@ enum class Removal_schedule {
   /// In rounds: a level removes, in the removal order, every vertex not
   /// adjacent to one removed at that level, a maximal independent set. The
   /// chains of parent triangles, along which the blend's orientation errors
-  /// add up, are then three to nine times shorter on the corpus, and blends
+  /// add up, are then three to eleven times shorter on the corpus, and blends
   /// are simpler, closer in area to the inputs and closer to linear
   /// (doc/hierarchy.md, Rounds); articulated motion loses some length.
   rounds,
