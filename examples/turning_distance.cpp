@@ -10,7 +10,7 @@
 
 namespace {
 
-const double two_pi = 2 * std::acos(-1.0);
+const double two_pi = 2 * polyblend::pi;
 
 // Theta(x) for any x: the pieces on [0, 1), and Theta(x + 1) = Theta(x) + 2 pi.
 double theta(const polyblend::Turning_function& f, double x) {

@@ -1,4 +1,5 @@
 #include <polyblend/Blender.h>
+#include <polyblend/numbers.h>
 #include <polyblend/Invalid_input.h>
 #include <polyblend/internal/Level_repair.h>
 #include <polyblend/internal/blend_triangle.h>
@@ -170,7 +171,7 @@ inline internal::Offset<Lanes> unit_vectors(Lanes a) {
                                       -1.1462901901726255e-11,
                                       4.6089770026665827e-14};
   constexpr double one_over_pi = 0.3183098861837907;
-  constexpr double pi_high = 3.141592653589793, pi_low = 1.2246467991473532e-16;
+  constexpr double pi_high = pi, pi_low = 1.2246467991473532e-16;
   // Truncating a / pi + sign(a) / 2 rounds in any rounding mode.
   const Lanes q = internal::truncated(a * one_over_pi + internal::signed_half(a));
   const Lanes r = (a - q * pi_high) - q * pi_low, z = r * r, z2 = z * z, z4 = z2 * z2;

@@ -1,4 +1,5 @@
 #include <polyblend/Turning_function_2.h>
+#include <polyblend/numbers.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace polyblend {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
 constexpr double two_pi = 2.0 * pi;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr std::size_t no_shape = Invalid_input::npos;

@@ -1,4 +1,5 @@
 #include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/numbers.h>
 #include <polyblend/Turning_function_2.h>
 #include <polyblend/resample.h>
 
@@ -23,7 +24,7 @@ bool turns_once(const Polygon_2d& p) {
     const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
     total += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
   }
-  return std::abs(std::abs(total) - 2 * M_PI) < 1e-6;
+  return std::abs(std::abs(total) - 2 * pi) < 1e-6;
 }
 
 // The copy the distance is computed on: the shape, or its resampling when

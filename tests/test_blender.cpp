@@ -6,6 +6,7 @@
 #include <polyblend/Blender.h>
 #include <polyblend/Hierarchy_topology.h>
 #include <polyblend/Invalid_input.h>
+#include <polyblend/numbers.h>
 #include <polyblend/Numeric_hierarchy.h>
 #include <polyblend/internal/blend_triangle.h>
 
@@ -26,7 +27,6 @@ namespace {
 
 using namespace polyblend;
 using namespace polyblend_test;
-using internal::pi;
 
 // ---- geometry helpers -------------------------------------------------------
 

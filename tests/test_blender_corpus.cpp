@@ -4,6 +4,7 @@
 #include "test_support.h"
 
 #include <polyblend/Blender.h>
+#include <polyblend/numbers.h>
 #include <polyblend/Compatible_hierarchy_2.h>
 #include <polyblend/Numeric_hierarchy.h>
 #include <polyblend/io/svg_path.h>
@@ -26,7 +27,6 @@ using namespace polyblend;
 using polyblend_test::Epick;
 using namespace polyblend_test;
 
-constexpr double pi = 3.14159265358979323846;
 using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
 
 std::vector<Epick::Point_2> to_points(const Polygon_2d& polygon) {

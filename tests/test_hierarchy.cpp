@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <polyblend/io/hierarchy_json.h>
+#include <polyblend/numbers.h>
 #include <polyblend/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
@@ -39,9 +40,9 @@ std::vector<double> reference_angle_vector(const std::vector<std::vector<Point>>
     const Point &u = poly[(i + n - 1) % n], &v = poly[i], &w = poly[(i + 1) % n];
     const double sign = CGAL::orientation_2(poly.begin(), poly.end(), Epick()) == CGAL::COUNTERCLOCKWISE ? 1 : -1;
     const double ax = w.x() - v.x(), ay = w.y() - v.y(), bx = u.x() - v.x(), by = u.y() - v.y();
-    double theta = CGAL::collinear(u, v, w) ? CGAL_PI : std::atan2(sign * (ax * by - ay * bx), ax * bx + ay * by);
-    if (theta < 0) theta += 2 * CGAL_PI;
-    (theta < CGAL_PI ? low : high).push_back(theta);
+    double theta = CGAL::collinear(u, v, w) ? pi : std::atan2(sign * (ax * by - ay * bx), ax * bx + ay * by);
+    if (theta < 0) theta += 2 * pi;
+    (theta < pi ? low : high).push_back(theta);
   }
   std::sort(low.begin(), low.end());
   std::sort(high.rbegin(), high.rend());

@@ -1,4 +1,5 @@
 #include <polyblend/Turning_function_2.h>
+#include <polyblend/numbers.h>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,6 @@ using namespace polyblend;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
 
 // Transforms that are exact in double precision leave bit-identical turning
 // functions (up to a constant angle), so the distance is 0 up to rounding of

@@ -3,6 +3,7 @@
 #include "test_geometry.h"
 
 #include <polyblend/io/svg_path.h>
+#include <polyblend/numbers.h>
 #include <polyblend/io/wkt.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -29,7 +30,6 @@ using namespace polyblend_test;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 Polygon_2d wkt(const std::string& text) {
   std::istringstream in(text);

@@ -24,6 +24,7 @@
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/limits.h>
+#include <polyblend/numbers.h>
 #include <polyblend/resample.h>
 #include <polyblend/shape_measures.h>
 #include <polyblend/verify_hierarchy.h>

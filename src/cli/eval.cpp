@@ -6,6 +6,7 @@
 #include "shape_files.h"
 
 #include <polyblend/Blender.h>
+#include <polyblend/numbers.h>
 #include <polyblend/Compatible_hierarchy_2.h>
 #include <polyblend/check_simple.h>
 #include <polyblend/io/poly.h>
@@ -77,7 +78,7 @@ struct Quality {
     const double wiggle = absolute_turning(blend) / weighted_mean(w, in.turning);
     wiggle_sum += wiggle;
     worst_wiggle = std::max(worst_wiggle, wiggle);
-    worst_rotation = std::max(worst_rotation, std::fabs(fit.angle()) * 180 / 3.141592653589793);
+    worst_rotation = std::max(worst_rotation, std::fabs(fit.angle()) * 180 / pi);
   }
 
   // The repaired output against the unrepaired blend of the same frame.

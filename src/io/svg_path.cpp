@@ -1,4 +1,5 @@
 #include <polyblend/io/svg_path.h>
+#include <polyblend/numbers.h>
 #include <polyblend/internal/read_text.h>
 #include <polyblend/limits.h>
 
@@ -19,7 +20,6 @@ namespace polyblend {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 // More pieces than this for one curve would only come from a tolerance far
 // below the precision of the coordinates; the cap bounds the output size.
 constexpr double max_pieces = 65536;

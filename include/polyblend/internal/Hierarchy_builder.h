@@ -9,6 +9,7 @@
 #define POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
 
 #include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/numbers.h>
 #include <polyblend/internal/Exact_state.h>
 
 #include <CGAL/number_utils.h>
@@ -101,16 +102,16 @@ class Hierarchy_builder {
     const Alive_ring& ring = state_.ring();
     const Point_2 &pu = state_.point(s, ring.prev(v)), &pv = state_.point(s, v), &pw = state_.point(s, ring.next(v));
     const CGAL::Orientation o = state_.orientation(pu, pv, pw);
-    if (o == CGAL::COLLINEAR) return CGAL_PI;
+    if (o == CGAL::COLLINEAR) return pi;
     const double vx = CGAL::to_double(pv.x()), vy = CGAL::to_double(pv.y());
     const double ax = CGAL::to_double(pw.x()) - vx, ay = CGAL::to_double(pw.y()) - vy;
     const double bx = CGAL::to_double(pu.x()) - vx, by = CGAL::to_double(pu.y()) - vy;
     double theta = std::atan2(orientation_sign(s) * (ax * by - ay * bx), ax * bx + ay * by);
-    if (theta < 0) theta += 2 * CGAL_PI;
+    if (theta < 0) theta += 2 * pi;
     const bool convex = (o == shape_orientation_[s]);
-    return convex ? std::min(theta, std::nextafter(CGAL_PI, 0.0)) : std::max(theta, std::nextafter(CGAL_PI, 4.0));
+    return convex ? std::min(theta, std::nextafter(pi, 0.0)) : std::max(theta, std::nextafter(pi, 4.0));
   }
-  static double folded(double theta) { return std::min(theta, 2 * CGAL_PI - theta); }
+  static double folded(double theta) { return std::min(theta, 2 * pi - theta); }
 
   void grow_to(std::size_t capacity) {
     angles_.resize(capacity * n_, 0.0);
@@ -163,7 +164,7 @@ class Hierarchy_builder {
   std::vector<double> removal_key(Vertex_id v) const {
     if (options_.removal_order == Removal_order::flat_first) return {flatness(v)};
     std::vector<double> key(angles_.begin() + v * n_, angles_.begin() + (v + 1) * n_);
-    const auto mid = std::partition(key.begin(), key.end(), [](double a) { return a < CGAL_PI; });
+    const auto mid = std::partition(key.begin(), key.end(), [](double a) { return a < pi; });
     std::sort(key.begin(), mid);
     std::sort(mid, key.end(), [](double a, double b) { return a > b; });
     return key;

@@ -24,6 +24,7 @@
 #define POLYBLEND_INTERNAL_BLEND_TRIANGLE_H
 
 #include <polyblend/Point_2d.h>
+#include <polyblend/numbers.h>
 
 #include <cmath>
 #include <cstddef>
@@ -32,7 +33,6 @@ namespace polyblend {
 namespace internal {
 
 /// pi as the nearest double.
-constexpr double pi = 3.14159265358979323846;
 
 /// The blend formulas below are templates over the number type V: double
 /// for one triangle (`blend_triangle`), or lanes that hold the same quantity
