@@ -218,10 +218,9 @@ TEST(BlendArea, DefaultBlendKeepsTheAreaOfTheSmallCorpusSets) {
 // blend's, after the best rigid alignment, over a morph through the fonts,
 // in units of the bounding-box diagonal.
 TEST(BlendDeviation, GlyphsBlendCloseToLinear) {
-  Compatible_hierarchy_options flat_first, greedy;
+  Compatible_hierarchy_options flat_first;
   flat_first.removal_order = Removal_order::flat_first;
-  greedy.schedule = Removal_schedule::greedy;
-  const Compatible_hierarchy_options variants[] = {{}, flat_first, greedy};
+  const Compatible_hierarchy_options variants[] = {{}, flat_first, polyblend_test::greedy_schedule()};
   for (const std::string set : {"digits-2-4fonts-n150", "letters-M-5fonts-n120", "letters-S-4fonts-n150"}) {
     const auto shapes = polyblend_test::load_set<Epick>(set);
     double deviation[3] = {0, 0, 0};

@@ -236,10 +236,9 @@ TEST(Construction, RandomSetsOfTwoToFourShapes) {
 // the same exact tests: every one verifies, on random sets (with forced
 // refinement) as on the corpus.
 TEST(Construction, OtherOrdersAndSchedulesBuildValidHierarchiesOfRandomSets) {
-  Compatible_hierarchy_options flat_first, greedy;
+  Compatible_hierarchy_options flat_first;
   flat_first.removal_order = Removal_order::flat_first;
-  greedy.schedule = Removal_schedule::greedy;
-  for (const Compatible_hierarchy_options& options : {flat_first, greedy}) {
+  for (const Compatible_hierarchy_options& options : {flat_first, greedy_schedule()}) {
     CGAL::Random random(13);
     for (int round = 0; round < 150; ++round) {
       const auto set = random_set<Epick>(2 + round % 3, 5 + round % 20, random, round % 4 == 0 ? 20 : 0);
@@ -274,12 +273,9 @@ std::size_t parent_chain_length(const Hierarchy_topology& t) {
 // of the levels or fewer, and parent chains at most half as long, as the
 // greedy schedule's.
 TEST(Construction, RoundsShortenTheChainsOfParents) {
-  Compatible_hierarchy_options greedy;
-  greedy.schedule = Removal_schedule::greedy;
-  for (const std::string& name : corpus_sets()) {
+  for (const std::string& name : small_corpus_sets()) {
     const auto set = load_set<Epick>(name);
-    if (set.front().size() > 2000) continue;
-    const Hierarchy rounds(set), paper(set, greedy);
+    const Hierarchy rounds(set), paper(set, greedy_schedule());
     const std::size_t chain = parent_chain_length(rounds.topology()), paper_chain = parent_chain_length(paper.topology());
     std::printf("[ info     ] %s: %d levels, chains up to %zu (greedy: %d levels, chains up to %zu)\n", name.c_str(),
                 rounds.level_count(), chain, paper.level_count(), paper_chain);
@@ -293,9 +289,8 @@ TEST(Construction, RoundsShortenTheChainsOfParents) {
 TEST(Construction, FlatFirstOrderBuildsValidHierarchiesOfTheCorpus) {
   Compatible_hierarchy_options options;
   options.removal_order = Removal_order::flat_first;
-  for (const std::string& name : corpus_sets()) {
+  for (const std::string& name : small_corpus_sets()) {
     const auto set = load_set<Epick>(name);
-    if (set.front().size() > 2000) continue;
     const Hierarchy h(set, options), paper(set);
     expect_structure(h);
     const Verification_result r = verify_hierarchy(h);
@@ -339,8 +334,8 @@ TEST(Construction, CapOnCreatedVerticesGivesAClearError) {
   CGAL::Random random(9);
   for (int round = 0; round < 400; ++round) {
     const auto set = random_set<Epick>(3, 8 + round % 10, random);
-    Compatible_hierarchy_options options = without_size_restriction();
-    options.schedule = Removal_schedule::greedy;  // which needs forced refinement more often
+    Compatible_hierarchy_options options = greedy_schedule();  // which needs forced refinement more often
+    options.size_restriction = false;
     if (Hierarchy(set, options).statistics().forced_refinements == 0) continue;
     options.max_created_vertices = 1;
     try {

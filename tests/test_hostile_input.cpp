@@ -54,9 +54,7 @@ std::string invalid_reason(const std::vector<std::vector<Point>>& shapes) {
 // A pentagon's hierarchy as a file: three triangles, so that parents can form a cycle.
 std::string pentagon_json() {
   // The edits of the tests below are written for the greedy schedule's text.
-  Compatible_hierarchy_options greedy;
-  greedy.schedule = Removal_schedule::greedy;
-  const Hierarchy h({{Point(0, 0), Point(4, 0), Point(5, 3), Point(2, 5), Point(-1, 3)}}, greedy);
+  const Hierarchy h({{Point(0, 0), Point(4, 0), Point(5, 3), Point(2, 5), Point(-1, 3)}}, greedy_schedule());
   std::ostringstream out;
   write_hierarchy_json(out, to_document(h));
   return out.str();

@@ -26,12 +26,6 @@ using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
 
 // The repair's fixtures (tests/data/repair and the blends below that
 // self-intersect) were found on hierarchies of the greedy schedule.
-Compatible_hierarchy_options greedy() {
-  Compatible_hierarchy_options options;
-  options.schedule = Removal_schedule::greedy;
-  return options;
-}
-
 const Numeric_hierarchy& corpus_hierarchy(const std::string& set,
                                           Removal_schedule schedule = Compatible_hierarchy_options{}.schedule) {
   static std::map<std::pair<std::string, Removal_schedule>, std::unique_ptr<Numeric_hierarchy>> cache;
@@ -216,7 +210,7 @@ TEST(Repair, UndroppableRefinementVertexPullsTowardTheHeaviestShape) {
   const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
   const Numeric_hierarchy h = make_numeric_hierarchy(Hierarchy({polyblend_test::to_kernel<Epick>(read_poly(dir + "a.poly")),
                                                                 polyblend_test::to_kernel<Epick>(read_poly(dir + "b.poly"))},
-                                                               greedy()));
+                                                               polyblend_test::greedy_schedule()));
   const std::vector<double> w = {0.79048283710144462, 0.11343992014881224};
   Blender plain(h), repaired(h, Blender_options{true});
   ASSERT_FALSE(check_simple(plain.blend(w)).simple);

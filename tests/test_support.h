@@ -31,6 +31,23 @@ inline std::vector<std::string> corpus_sets() {
   return out;
 }
 
+/// The corpus sets of at most 2,000 vertices, whose hierarchies build and
+/// verify in well under a second.
+inline std::vector<std::string> small_corpus_sets() {
+  std::vector<std::string> out;
+  for (const std::string& set : corpus_sets())
+    if (set.find("n20000") == std::string::npos) out.push_back(set);
+  return out;
+}
+
+/// The paper's greedy schedule (Removal_schedule::greedy), on which the
+/// fixtures of several tests were found.
+inline polyblend::Compatible_hierarchy_options greedy_schedule() {
+  polyblend::Compatible_hierarchy_options options;
+  options.schedule = polyblend::Removal_schedule::greedy;
+  return options;
+}
+
 /// The member files of a set, sorted by name.
 inline std::vector<std::string> set_files(const std::string& set) {
   std::vector<std::string> out;
