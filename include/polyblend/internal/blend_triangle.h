@@ -32,8 +32,6 @@
 namespace polyblend {
 namespace internal {
 
-/// pi as the nearest double.
-
 /// The blend formulas below are templates over the number type V: double
 /// for one triangle (`blend_triangle`), or lanes that hold the same quantity
 /// of several triangles side by side (the frame, src/Blender.cpp). Lanes
