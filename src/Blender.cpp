@@ -229,8 +229,8 @@ Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& opti
       output_(hierarchy.input_vertex_count()) {
   plan_steps();
   plan_placement_order();
-  if (options.repair) unplaced_.reserve(state_.size());
-  if (options.placement != Placement::paper) {
+  if (options.repair) unplaced_.reserve(state_.size()), unrepaired_.reserve(state_.size());
+  if (options.placement != Placement::paper || options.repair) {
     const Numeric_hierarchy& h = hierarchy;
     vertex_slot_.assign(h.topology().vertex_count(), 0);
     for (std::size_t k = 0; k < h.triangle_count(); ++k) vertex_slot_[h.detail_[k]] = static_cast<std::uint32_t>(k);
@@ -563,10 +563,15 @@ template <bool traced>
 void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   report_ = {};
   reconstruct<traced>(f, stop_level, trace);
+  if (repair_) unrepaired_.assign(state_.begin(), state_.end());
   place_polygon(f, stop_level);
   if (!repair_ || level_is_simple(stop_level)) return;
   report_.repaired = true;
   reconstruct_repaired<traced>(f, stop_level, trace);  // sets report_.simple
+  if (report_.simple) {
+    with_level_ids(stop_level, [&](const auto& ids) { blend_linearly(f, ids); });
+    repair_->return_to_unrepaired(state_.data(), unrepaired_.data(), linear_.data(), report_);
+  }
   if (options_.placement == Placement::paper || !report_.simple) return;
   // The placement is a rigid motion in doubles: its rounding can make close
   // edges meet, or lose detail far smaller than the polygon's distance from
@@ -581,27 +586,35 @@ void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) 
 
 void Blender::place_polygon(const Frame_weights& f, int stop_level) {
   if (options_.placement == Placement::paper) return;
+  with_level_ids(stop_level, [&](const auto& ids) { place_rigidly(f, ids); });
+}
+
+// Calls `use` with the vertex ids of the polygon of `stop_level`: the input
+// vertices in order for the output, else the level's polygon.
+template <class Use>
+void Blender::with_level_ids(int stop_level, const Use& use) const {
   if (stop_level == 0) {
     struct Input_ids {
       std::size_t count;
       Vertex_id operator[](std::size_t i) const { return static_cast<Vertex_id>(i); }
       std::size_t size() const { return count; }
     };
-    place_rigidly(f, Input_ids{hierarchy_->input_vertex_count()});
+    use(Input_ids{hierarchy_->input_vertex_count()});
   } else {
-    place_rigidly(f, hierarchy_->topology().polygon_at_level(stop_level));
+    use(hierarchy_->topology().polygon_at_level(stop_level));
   }
 }
 
-// Puts the vertices `ids` in place by a rigid motion, its centroid at that of
-// their linear blend. Each vertex takes the weights of the triangle that
-// placed it, so that per-triangle weights are placed alike.
+// The linear blend of the vertices `ids` into linear_, and each shape's
+// share of their weights into shape_share_. Each vertex takes the weights
+// of the triangle that placed it, so that per-triangle weights are placed
+// alike.
 template <class Ids>
-void Blender::place_rigidly(const Frame_weights& f, const Ids& ids) {
+void Blender::blend_linearly(const Frame_weights& f, const Ids& ids) {
   const Numeric_hierarchy& h = *hierarchy_;
-  const std::size_t n = h.shape_count(), count = ids.size();
+  const std::size_t n = h.shape_count();
   std::fill(shape_share_.begin(), shape_share_.end(), 0.0);
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
     const Vertex_id v = ids[i];
     const std::size_t k = vertex_slot_[v];
     const double* w = f.shape + (k / 2 * f.pair_stride) * 2 + k % 2;
@@ -614,6 +627,14 @@ void Blender::place_rigidly(const Frame_weights& f, const Ids& ids) {
     }
     linear_[v] = q;
   }
+}
+
+// Puts the vertices `ids` in place by a rigid motion, its centroid at that of
+// their linear blend.
+template <class Ids>
+void Blender::place_rigidly(const Frame_weights& f, const Ids& ids) {
+  const std::size_t count = ids.size();
+  blend_linearly(f, ids);
   const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
   Rigid_motion m = rigid_fit(count, placed, [&](std::size_t i) { return linear_[ids[i]]; });
   if (options_.placement == Placement::fit_to_inputs) {

@@ -2,6 +2,7 @@
 #include <polyblend/internal/Level_repair.h>
 #include <polyblend/internal/Simplicity_sweep.h>
 #include <polyblend/internal/exact_segments.h>
+#include <polyblend/shape_measures.h>
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
@@ -304,12 +305,15 @@ struct Level_repair::Engine {
     std::vector<char> in_pulled(movers.size(), 0);
     std::vector<std::size_t> all(movers.size()), pulled;
     for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-    for (std::vector<std::size_t> found = offenders(all); !found.empty(); found = offenders(pulled)) {
-      const std::size_t before_growth = pulled.size();
+    // Only the edges at the movers just pulled changed: only they can meet
+    // an edge they did not meet before.
+    for (std::vector<std::size_t> found = offenders(all), added; !found.empty(); found = offenders(added)) {
+      added.clear();
       for (std::size_t k : found)
-        if (!in_pulled[k]) in_pulled[k] = 1, pulled.push_back(k);
-      if (pulled.size() == before_growth) break;  // only where a fallback is not simple either
-      place_movers(pulled, 0);
+        if (!in_pulled[k]) in_pulled[k] = 1, added.push_back(k);
+      if (added.empty()) break;  // only where a fallback is not simple either
+      pulled.insert(pulled.end(), added.begin(), added.end());
+      place_movers(added, 0);
     }
     double simple = 0, broken = 1;
     for (int step = 0; step < bisection_steps && !pulled.empty(); ++step) {
@@ -513,11 +517,10 @@ struct Level_repair::Engine {
   // whole polygon it is: the construction made every level polygon of every
   // shape simple. Then the part moves from the fitted shape toward its
   // blended place as far as the polygon stays simple. The engine's indexes
-  // are not updated: nothing reads them before the next `start`. Returns
-  // whether the polygon is simple (exact sweep).
+  // are not updated: the return to the unrepaired polygon rebuilds them.
+  // Returns whether the polygon is simple (exact sweep).
   bool pull_toward_heaviest_shape(const std::vector<Vertex_id>& crossing, Repair_report& report) {
-    std::vector<Vertex_id> ring;
-    for (Vertex_id v = first_alive(), w = v; ring.empty() || w != v; w = next[w]) ring.push_back(w);
+    const std::vector<Vertex_id> ring = alive_ring();
     const std::size_t n = ring.size();
     std::vector<Point_2d> current(n), shape(n);
     for (std::size_t k = 0; k < n; ++k) current[k] = at(ring[k]), shape[k] = h.points(heaviest)[ring[k]];
@@ -641,6 +644,78 @@ struct Level_repair::Engine {
     return {sum.x / n, sum.y / n};
   }
 
+  // ----- the return to the unrepaired polygon -------------------------------------
+
+  std::vector<Vertex_id> alive_ring() const {
+    std::vector<Vertex_id> ring;
+    for (Vertex_id v = first_alive(), w = v; ring.empty() || w != v; w = next[w]) ring.push_back(w);
+    return ring;
+  }
+
+  // From the repaired ring, and from the linear blend rigidly fitted to the
+  // unrepaired polygon if that is simple: the start whose return ends
+  // closer to the unrepaired polygon (sum of squared distances) wins. The
+  // fitted linear blend is the better start where the pull-backs bent whole
+  // strokes; the repaired ring where the linear blend is far from the
+  // hierarchical one. An unrepaired polygon that left the doubles' range
+  // keeps the repaired one. Returns the vertices left short of the
+  // unrepaired polygon.
+  std::size_t return_to_unrepaired(const double* unrepaired, const Point_2d* linear) {
+    const std::vector<Vertex_id> ring = alive_ring();
+    const auto plain = [&](std::size_t i) { return Point_2d{unrepaired[2 * ring[i]], unrepaired[2 * ring[i] + 1]}; };
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      if (!std::isfinite(plain(i).x) || !std::isfinite(plain(i).y)) return ring.size();
+    std::vector<Point_2d> start(ring.size());
+    for (std::size_t i = 0; i < ring.size(); ++i) start[i] = at(ring[i]);
+    const auto [from_repaired, left_repaired] = return_from(ring, start, plain);
+    const Rigid_motion m = rigid_fit(ring.size(), [&](std::size_t i) { return linear[ring[i]]; }, plain);
+    for (std::size_t i = 0; i < ring.size(); ++i) start[i] = m(linear[ring[i]]);
+    Simplicity_sweep sweep;
+    if (sweep.is_simple(start.data(), start.size())) {
+      const auto [from_linear, left_linear] = return_from(ring, start, plain);
+      if (squared_distance_sum(from_linear, plain) < squared_distance_sum(from_repaired, plain)) return left_linear;
+    }
+    for (std::size_t i = 0; i < ring.size(); ++i) set(ring[i], from_repaired[i]);
+    return left_repaired;
+  }
+
+  // Every vertex of the ring moves from the simple polygon `start` to its
+  // unrepaired position `plain(i)`, and the ones around the edges that meet
+  // are pulled back toward `start`. The edge index is bulk-loaded with the
+  // ring at the unrepaired positions, without shadows: no inserted vertex is
+  // left to guard. Returns the ring's positions and how many vertices were
+  // pulled back.
+  template <class Plain>
+  std::pair<std::vector<Point_2d>, std::size_t> return_from(const std::vector<Vertex_id>& ring,
+                                                            const std::vector<Point_2d>& start, const Plain& plain) {
+    shadows.clear();
+    std::fill(guarded.begin(), guarded.end(), 0);
+    clear_movers();
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point_2d p = plain(i);
+      if (p.x != start[i].x || p.y != start[i].y) add_mover(ring[i], start[i], p);
+      set(ring[i], p);
+    }
+    std::vector<Indexed_edge> ring_edges;
+    ring_edges.reserve(ring.size());
+    for (Vertex_id v : ring) box[v] = edge_box(v, next[v]), ring_edges.push_back({box[v], v});
+    edges = decltype(edges)(ring_edges.begin(), ring_edges.end());
+    const std::size_t pulled = pull_back().size();
+    std::vector<Point_2d> out(ring.size());
+    for (std::size_t i = 0; i < ring.size(); ++i) out[i] = at(ring[i]);
+    return {out, pulled};
+  }
+
+  template <class Plain>
+  static double squared_distance_sum(const std::vector<Point_2d>& points, const Plain& plain) {
+    double sum = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point_2d p = plain(i);
+      sum += (points[i].x - p.x) * (points[i].x - p.x) + (points[i].y - p.y) * (points[i].y - p.y);
+    }
+    return sum;
+  }
+
   // ----- the root ----------------------------------------------------------------
 
   // The root triangle of shape s in the frame of the placed base u -> w.
@@ -703,6 +778,13 @@ void Level_repair::finish(double* state, Repair_report& report) {
   e.retry_deferred();
   report.drops_forced = e.deferred.size();
   report.simple = e.pull_toward_heaviest_shape(e.force_deferred_drops(), report);
+}
+
+void Level_repair::return_to_unrepaired(double* state, const double* unrepaired, const Point_2d* linear,
+                                       Repair_report& report) {
+  Engine& e = *engine_;
+  e.state = state;
+  report.vertices_left_repaired = e.return_to_unrepaired(unrepaired, linear);
 }
 
 }  // namespace internal

@@ -1,5 +1,6 @@
 // Tests of the self-intersection repair (paper 7.2): repaired frames are
 // simple, frames that were simple are left alone, flat roots are handled.
+#include "test_geometry.h"
 #include "test_support.h"
 
 #include <polyblend/Blender.h>
@@ -59,20 +60,24 @@ double rms_distance_over_diagonal(const Polygon_2d& a, const Polygon_2d& b) {
 }
 
 // The guarantee: with repair, every frame of a morph is simple (exact
-// check). And the repair stays close: over the morph, the repaired output
-// is on average within 1% of the diagonal (RMS) of the unrepaired blend.
+// check). And the repair stays close: every repaired output is within 1% of
+// the diagonal (RMS) of the unrepaired blend, and changes it only near the
+// edges that met, so that no vertex moves by more than 5% of the diagonal.
 TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
   const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
   Blender plain(h), repaired(h, Blender_options{true});
   int plain_simple = 0, needed_repair = 0;
-  double moved = 0;
+  double moved = 0, worst_moved = 0, farthest = 0;
   for (std::size_t k = 0; k < 101; ++k) {
     const std::vector<double> w = morph_through_shapes(h.shape_count(), k, 101);
     const Polygon_2d unrepaired = plain.blend(w);
     const bool was_simple = check_simple(unrepaired).simple;
     plain_simple += was_simple;
     const Polygon_2d& out = repaired.blend(w);
-    moved += rms_distance_over_diagonal(unrepaired, out) / 101;
+    const double rms = rms_distance_over_diagonal(unrepaired, out);
+    moved += rms / 101;
+    worst_moved = std::max(worst_moved, rms);
+    farthest = std::max(farthest, polyblend_test::max_distance(unrepaired, out) / bounding_box_diagonal(unrepaired));
     const Simplicity_report report = check_simple(out);
     EXPECT_TRUE(report.simple) << "frame " << k << ": " << report.reason << "; " << describe(repaired.repair_report());
     EXPECT_TRUE(repaired.repair_report().simple) << "frame " << k;
@@ -80,9 +85,11 @@ TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
     EXPECT_EQ(repaired.repair_report().repaired, !was_simple) << "frame " << k;
     needed_repair += repaired.repair_report().repaired;
   }
-  std::printf("[ info     ] %s: %d of 101 frames simple without repair, %d repaired, moved %.3f%% (RMS)\n",
-              GetParam().c_str(), plain_simple, needed_repair, 100 * moved);
-  EXPECT_LE(moved, 0.01);
+  std::printf("[ info     ] %s: %d of 101 frames simple without repair, %d repaired, moved %.3f%% (RMS; worst "
+              "frame %.3f%%), farthest vertex %.2f%%\n",
+              GetParam().c_str(), plain_simple, needed_repair, 100 * moved, 100 * worst_moved, 100 * farthest);
+  EXPECT_LE(worst_moved, 0.01);
+  EXPECT_LE(farthest, 0.05);
 }
 
 // A frame that was simple comes back unchanged, bit for bit.
@@ -123,6 +130,36 @@ TEST(Repair, SelfIntersectingBlendBecomesSimple) {
   std::printf("[ info     ] jet-spider at (0.5, 0.5): %zu base and %zu detail vertices pulled back, "
               "%zu drops deferred\n",
               r.base_vertices_pulled, r.detail_vertices_pulled, r.drops_deferred);
+}
+
+// The repair changes a frame only near the edges that met: on the repaired
+// frames of a letters-M morph (placed as the paper places them, so that the
+// plain and the repaired output share their frame), every vertex but those
+// the report counts as left repaired is exactly where the plain blend put
+// it, and those are few.
+TEST(Repair, RepairedFramesKeepThePlainBlendAwayFromTheCrossings) {
+  const Numeric_hierarchy& h = corpus_hierarchy("letters-M-5fonts-n120");
+  Blender_options options;
+  options.placement = Placement::paper;
+  Blender plain(h, options);
+  options.repair = true;
+  Blender repaired(h, options);
+  int frames = 0;
+  for (std::size_t k = 0; k < 101; ++k) {
+    const std::vector<double> w = morph_through_shapes(h.shape_count(), k, 101);
+    const Polygon_2d before = plain.blend(w);
+    if (check_simple(before).simple) continue;
+    ++frames;
+    const Polygon_2d after = repaired.blend(w);
+    ASSERT_TRUE(check_simple(after).simple) << "frame " << k;
+    std::size_t unchanged = 0;
+    for (std::size_t i = 0; i < after.size(); ++i) unchanged += after[i].x == before[i].x && after[i].y == before[i].y;
+    const std::size_t left = repaired.repair_report().vertices_left_repaired;
+    EXPECT_GT(left, 0u) << "frame " << k;
+    EXPECT_LE(left, after.size() / 10) << "frame " << k;
+    EXPECT_GE(unchanged, after.size() - left) << "frame " << k;
+  }
+  EXPECT_GT(frames, 0) << "the morph is expected to need repair";
 }
 
 // Hundreds of random sets of 2 and 3 CGAL random polygons, each blended at

@@ -103,7 +103,9 @@ enum class Placement {
 struct Blender_options {
   /// Self-intersection repair (paper 7.2, doc/blending.md): when a frame's
   /// output is not simple, the frame is reconstructed again with every level
-  /// kept simple. A frame whose output is simple is returned unchanged.
+  /// kept simple, and its vertices then go back to the plain output except
+  /// around the edges that met there. A frame whose output is simple is
+  /// returned unchanged.
   bool repair = false;
   /// How the triangles are blended.
   Triangle_blend triangle_blend = Triangle_blend::frame;
@@ -129,6 +131,12 @@ struct Repair_report {
   double pull_toward_heaviest_shape = 0;
   /// How many vertices, around the edges that met, were pulled so.
   std::size_t vertices_pulled_toward_heaviest_shape = 0;
+  /// How many vertices of the repaired polygon could not go all the way
+  /// back to their unrepaired positions: those around the edges that would
+  /// meet there (all of them when the unrepaired blend left the doubles'
+  /// range). Every other vertex is where the plain blend put it, up to the
+  /// placement, which is fitted again.
+  std::size_t vertices_left_repaired = 0;
   /// The output was put in place by the Placement. false when the repaired
   /// polygon, moved so in doubles, was not simple (its rounding made close
   /// edges meet): it is then where the paper's placement puts it.
@@ -229,6 +237,10 @@ class Blender {
   template <Triangle_blend kind, class Count>
   void blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
   void place_polygon(const Frame_weights& f, int stop_level);
+  template <class Use>
+  void with_level_ids(int stop_level, const Use& use) const;
+  template <class Ids>
+  void blend_linearly(const Frame_weights& f, const Ids& ids);
   template <class Ids>
   void place_rigidly(const Frame_weights& f, const Ids& ids);
   template <class Ids>
@@ -254,6 +266,7 @@ class Blender {
   std::vector<double> shape_share_;  // per shape, its weight summed over the placed vertices
   std::vector<Point_2d> linear_;     // per vertex id, its linear blend in the frame
   std::vector<double> unplaced_;  // a repaired frame's state_ before its placement
+  std::vector<double> unrepaired_;  // with repair on, the plain reconstruction before its placement
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
   // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,

@@ -42,6 +42,15 @@ class Level_repair {
   /// heaviest shape until it is. Sets `report.simple` (exact sweep). The
   /// engine is then done with the frame.
   void finish(double* state, Repair_report& report);
+  /// After `finish` made the polygon simple: its vertices go back to their
+  /// positions in `unrepaired` (the plain reconstruction's state) but for
+  /// those around the edges that would meet there. Those start from the
+  /// linear blend `linear` (indexed by vertex id), rigidly fitted to the
+  /// unrepaired polygon, where that is simple, else from their repaired
+  /// positions, and go toward the unrepaired ones, all by one factor, as
+  /// far as the polygon stays simple. The repair thus changes the frame
+  /// only near the edges that met.
+  void return_to_unrepaired(double* state, const double* unrepaired, const Point_2d* linear, Repair_report& report);
 
  private:
   struct Engine;
