@@ -29,6 +29,9 @@ constexpr Vertex_id none = static_cast<Vertex_id>(-1);
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 // Bisection steps of a pull-back: the blend factor to 2^-24.
 constexpr int bisection_steps = 24;
+// Of the return to the unrepaired polygon, which moves every vertex:
+// the factor to 2^-10, a thousandth of each vertex's way, is enough.
+constexpr int return_bisection_steps = 10;
 // A detail vertex sliding to free a drop: from the midpoint of its base
 // edge to 1/4, 1/8, ... of it, then over a grid of 1/64 steps along it.
 constexpr int slide_steps = 30;
@@ -299,7 +302,7 @@ struct Level_repair::Engine {
   // in [0, 1] found by bisection, so that the polygon is simple; a mover
   // joins them when it offends with them at their fallbacks. Returns the
   // indices of the movers pulled back.
-  std::vector<std::size_t> pull_back() {
+  std::vector<std::size_t> pull_back(int steps = bisection_steps) {
     for (std::size_t k = 0; k < movers.size(); ++k) mover_of[movers[k]] = k;
     marked.assign(movers.size(), 0);
     std::vector<char> in_pulled(movers.size(), 0);
@@ -316,7 +319,7 @@ struct Level_repair::Engine {
       place_movers(added, 0);
     }
     double simple = 0, broken = 1;
-    for (int step = 0; step < bisection_steps && !pulled.empty(); ++step) {
+    for (int step = 0; step < steps && !pulled.empty(); ++step) {
       const double f = 0.5 * (simple + broken);
       place_movers(pulled, f);
       (offenders(pulled).empty() ? simple : broken) = f;
@@ -700,7 +703,7 @@ struct Level_repair::Engine {
     ring_edges.reserve(ring.size());
     for (Vertex_id v : ring) box[v] = edge_box(v, next[v]), ring_edges.push_back({box[v], v});
     edges = decltype(edges)(ring_edges.begin(), ring_edges.end());
-    const std::size_t pulled = pull_back().size();
+    const std::size_t pulled = pull_back(return_bisection_steps).size();
     std::vector<Point_2d> out(ring.size());
     for (std::size_t i = 0; i < ring.size(); ++i) out[i] = at(ring[i]);
     return {out, pulled};
