@@ -12,6 +12,7 @@ option(POLYBLEND_BUILD_TESTS "Build the test suite" ON)
 option(POLYBLEND_BUILD_EXAMPLES "Build the examples" ON)
 option(POLYBLEND_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POLYBLEND_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(POLYBLEND_PORTABLE_LANES "Blend with plain C++ lanes even where SSE2 is there (src/Lanes.h)" OFF)
 include(cmake/sanitizers.cmake)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -66,6 +67,9 @@ target_link_libraries(polyblend PUBLIC CGAL::CGAL Threads::Threads PRIVATE $<BUI
 # A static library's private dependencies are linked by its users too.
 target_link_libraries(polyblend INTERFACE $<INSTALL_INTERFACE:cairo>)
 target_compile_options(polyblend PRIVATE -Wall -Wextra)
+if(POLYBLEND_PORTABLE_LANES)
+  target_compile_definitions(polyblend PRIVATE POLYBLEND_PORTABLE_LANES)
+endif()
 
 # The page of `polyblend view` is compiled into the binary (no files to find
 # at run time, and nothing but these can be served).

@@ -5,7 +5,7 @@
 #include <polyblend/internal/blend_triangle.h>
 #include <polyblend/shape_measures.h>
 
-#include <emmintrin.h>
+#include "Lanes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,74 +15,6 @@
 #include <type_traits>
 
 namespace polyblend {
-
-namespace internal {
-
-// Two doubles in one SSE2 register (every x86-64 processor has SSE2), as the
-// number type of the blend formulas (blend_triangle.h): the frame blends and
-// turns two slots at a time, and moves points as (x, y) pairs. Loads and
-// stores are aligned, so that loads fold into the arithmetic: the frame
-// buffers come from the allocator, 16-byte aligned on x86-64, and are
-// addressed at even indices or as Point_2d.
-class Lanes {
- public:
-  Lanes(double x) : v_(_mm_set1_pd(x)) {}  // implicit: constants mix with lanes
-  explicit Lanes(__m128d v) : v_(v) {}
-  static Lanes load(const double* p) { return Lanes(_mm_load_pd(p)); }
-  static Lanes load(const Point_2d& p) { return load(&p.x); }
-  void store(double* p) const { _mm_store_pd(p, v_); }
-  void store(Point_2d& p) const { store(&p.x); }
-  Point_2d point() const {
-    Point_2d p;
-    store(p);
-    return p;
-  }
-  double low() const { return _mm_cvtsd_f64(v_); }
-  double high() const { return _mm_cvtsd_f64(_mm_unpackhi_pd(v_, v_)); }
-  __m128d v() const { return v_; }
-  Lanes& operator+=(Lanes b) {
-    v_ = _mm_add_pd(v_, b.v_);
-    return *this;
-  }
-
- private:
-  __m128d v_;
-};
-
-struct Lane_mask {
-  static Lane_mask load(const std::uint64_t* p) {
-    return {_mm_castsi128_pd(_mm_load_si128(reinterpret_cast<const __m128i*>(p)))};
-  }
-  __m128d m;
-};
-
-inline Lanes operator+(Lanes a, Lanes b) { return Lanes(_mm_add_pd(a.v(), b.v())); }
-inline Lanes operator-(Lanes a, Lanes b) { return Lanes(_mm_sub_pd(a.v(), b.v())); }
-inline Lanes operator*(Lanes a, Lanes b) { return Lanes(_mm_mul_pd(a.v(), b.v())); }
-inline Lanes operator/(Lanes a, Lanes b) { return Lanes(_mm_div_pd(a.v(), b.v())); }
-inline Lane_mask operator>(Lanes a, Lanes b) { return {_mm_cmpgt_pd(a.v(), b.v())}; }
-inline Lane_mask operator<=(Lanes a, Lanes b) { return {_mm_cmple_pd(a.v(), b.v())}; }
-inline Lane_mask operator==(Lanes a, Lanes b) { return {_mm_cmpeq_pd(a.v(), b.v())}; }
-inline Lane_mask operator!=(Lanes a, Lanes b) { return {_mm_cmpneq_pd(a.v(), b.v())}; }
-inline Lanes select(Lane_mask c, Lanes a, Lanes b) {
-  return Lanes(_mm_or_pd(_mm_and_pd(c.m, a.v()), _mm_andnot_pd(c.m, b.v())));
-}
-inline Lanes where(Lane_mask c, Lanes a) { return Lanes(_mm_and_pd(c.m, a.v())); }
-inline Lanes where_not(Lane_mask c, Lanes a) { return Lanes(_mm_andnot_pd(c.m, a.v())); }
-inline Lanes sqrt(Lanes a) { return Lanes(_mm_sqrt_pd(a.v())); }
-// -a where `c` holds, a elsewhere.
-inline Lanes negate_where(Lane_mask c, Lanes a) { return Lanes(_mm_xor_pd(a.v(), _mm_and_pd(c.m, _mm_set1_pd(-0.0)))); }
-// 0.5 with the sign of a.
-inline Lanes signed_half(Lanes a) { return Lanes(_mm_or_pd(_mm_and_pd(a.v(), _mm_set1_pd(-0.0)), _mm_set1_pd(0.5))); }
-// Rounded toward zero to an integer; |a| < 2^31.
-inline Lanes truncated(Lanes a) { return Lanes(_mm_cvtepi32_pd(_mm_cvttpd_epi32(a.v()))); }
-// The slot pairs (x[0], y[0]) and (x[1], y[1]) as points.
-inline void store_points(Lanes x, Lanes y, Point_2d* out) {
-  Lanes(_mm_unpacklo_pd(x.v(), y.v())).store(out[0]);
-  Lanes(_mm_unpackhi_pd(x.v(), y.v())).store(out[1]);
-}
-
-}  // namespace internal
 
 namespace {
 
@@ -376,8 +308,8 @@ void Blender::blend_pairs(const Frame_weights& f, Count n, std::size_t first, st
     const double* w = f.shape + 2 * p * f.pair_stride;
     const Lanes ref_angle = f.heaviest != npos
                                 ? Lanes::load(data[f.heaviest].angle)
-                                : Lanes(_mm_set_pd(data[internal::heaviest_shape(n, w + 1, 2)].angle[1],
-                                                   data[internal::heaviest_shape(n, w, 2)].angle[0]));
+                                : Lanes(data[internal::heaviest_shape(n, w, 2)].angle[0],
+                                        data[internal::heaviest_shape(n, w + 1, 2)].angle[1]);
     const auto blend = [&](auto wrap) {
       constexpr bool wrapped = decltype(wrap)::value;
       if constexpr (kind == Triangle_blend::paper) {

@@ -11,6 +11,8 @@ sudo_if_needed apt-get install -y -qq --no-install-recommends \
   doxygen libcpp-httplib-dev chromium
 # clang with its sanitizer and libFuzzer runtimes, for tools/sanitizer-checks.sh.
 sudo_if_needed apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
+# The aarch64 compile check of the numeric sources (tools/portable-lanes-check.sh).
+sudo_if_needed apt-get install -y -qq --no-install-recommends g++-aarch64-linux-gnu
 # The browser test of `polyblend view`: Node.js and Playwright's library
 # (no browser download: it drives the Chromium above).
 if ! command -v npm >/dev/null; then
