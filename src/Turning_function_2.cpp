@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
 namespace polyblend {
@@ -474,7 +473,8 @@ Turning_distance_result turning_function_distance_brute_force(const Polygon_2d& 
 
 double turning_function_distance_at(const Polygon_2d& P, const Polygon_2d& Q, double shift, double rotation) {
   if (!std::isfinite(shift) || !std::isfinite(rotation))
-    throw std::invalid_argument("turning_function_distance_at: the shift and the rotation must be finite");
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "turning_function_distance_at: the shift and the rotation must be finite");
   const Turning_function fP = checked_turning_function(P, 0);
   const Turning_function fQ = checked_turning_function(Q, 1);
   // Whole laps of the shift become whole turns of the rotation.

@@ -2,7 +2,9 @@
 // .poly reader (file and line) and the shape validation (shape and vertex).
 #include "test_support.h"
 
+#include <polyblend/Error.h>
 #include <polyblend/io/poly.h>
+#include <polyblend/io/svg_path.h>
 #include <polyblend/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
@@ -10,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 using namespace polyblend;
 using namespace polyblend_test;
@@ -194,4 +197,30 @@ TEST(Validation, CgalTestPolygons) {
     const std::string got = outcome(cgal_outer_contour(dir + file));
     EXPECT_EQ(got.substr(0, verdict.size()), verdict) << file;
   }
+}
+
+// One catch handles every error of the library: each derives from
+// polyblend::Error and keeps its own location fields.
+TEST(Errors, EveryLibraryErrorIsAPolyblendError) {
+  const auto message_of = [](const auto& call) -> std::string {
+    try {
+      call();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::vector<Point> square{Point(0, 0), Point(1, 0), Point(1, 1), Point(0, 1)};
+  const std::vector<Point> bowtie{Point(0, 0), Point(1, 1), Point(1, 0), Point(0, 1)};
+  EXPECT_EQ(message_of([&] { Hierarchy h({square, bowtie}); }).rfind("shape 1", 0), 0u);
+  EXPECT_NE(message_of([] {
+              std::istringstream in("4\n0 0\n");
+              read_poly(in, "s.poly");
+            }).find("s.poly"),
+            std::string::npos);
+  const std::vector<Hierarchy_event> adjacent{Hierarchy_event::removal(1, 1), Hierarchy_event::removal(2, 1)};
+  EXPECT_EQ(message_of([&] { derive_topology(5, adjacent); }).rfind("event 1", 0), 0u);
+  EXPECT_NE(message_of([] { read_svg_path("M0 0 L1 0 L0 1 Z", Svg_path_options{-1.0}); }), "");
+  static_assert(std::is_base_of_v<Error, Invalid_input> && std::is_base_of_v<Error, Construction_error> &&
+                std::is_base_of_v<Error, File_error> && std::is_base_of_v<Error, Topology_error>);
 }

@@ -269,7 +269,7 @@ TEST(TurningFunction, RefusesWhatHasNoTurningFunction) {
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 0}, {0, 1}, {0, 0}}), 3u);
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 1}, {3, 3}}), Invalid_input::npos);
   EXPECT_EQ(vertex_of_error({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), Invalid_input::npos);
-  EXPECT_THROW(turning_function({{0, 0}, {1, 0}}), std::invalid_argument);
+  EXPECT_THROW(turning_function({{0, 0}, {1, 0}}), Invalid_input);
 }
 
 // ---------------------------------------------------------------------------
@@ -481,8 +481,8 @@ TEST(TurningDistanceAt, MatchesTheIntegralAtAnyShift) {
 
 TEST(TurningDistanceAt, RefusesNonFiniteParameters) {
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(turning_function_distance_at(unit_square, unit_square, inf, 0.0), std::invalid_argument);
-  EXPECT_THROW(turning_function_distance_at(unit_square, unit_square, 0.0, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(turning_function_distance_at(unit_square, unit_square, inf, 0.0), Invalid_input);
+  EXPECT_THROW(turning_function_distance_at(unit_square, unit_square, 0.0, std::nan("")), Invalid_input);
 }
 
 TEST(TurningDistance, AcceptsAnyPointRange) {

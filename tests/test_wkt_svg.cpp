@@ -496,6 +496,6 @@ TEST(Svg_path_errors, NoArea) {
 }
 
 TEST(Svg_path_errors, BadTolerance) {
-  EXPECT_THROW(svg("M0 0 H1 V1 Z", svg_coordinates(-1)), std::invalid_argument);
-  EXPECT_THROW(svg("M0 0 H1 V1 Z", svg_coordinates(std::numeric_limits<double>::quiet_NaN())), std::invalid_argument);
+  EXPECT_THROW(svg("M0 0 H1 V1 Z", svg_coordinates(-1)), Invalid_input);
+  EXPECT_THROW(svg("M0 0 H1 V1 Z", svg_coordinates(std::numeric_limits<double>::quiet_NaN())), Invalid_input);
 }

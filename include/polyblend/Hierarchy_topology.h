@@ -9,10 +9,11 @@
 #ifndef POLYBLEND_HIERARCHY_TOPOLOGY_H
 #define POLYBLEND_HIERARCHY_TOPOLOGY_H
 
+#include <polyblend/Error.h>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,11 +63,11 @@ struct Hierarchy_triangle {
 
 /// Events that cannot be replayed (a vertex that is not alive, a level out of
 /// order, ...). `event()` is the index of the offending event.
-class Topology_error : public std::runtime_error {
+class Topology_error : public Error {
  public:
   /// `what()` becomes "event E: reason".
   Topology_error(std::size_t event, const std::string& reason)
-      : std::runtime_error("event " + std::to_string(event) + ": " + reason), event_(event), reason_(reason) {}
+      : Error("event " + std::to_string(event) + ": " + reason), event_(event), reason_(reason) {}
   /// The index of the event that cannot be replayed.
   std::size_t event() const noexcept { return event_; }
   /// Why, without the event index.

@@ -1,10 +1,11 @@
 /// \file
-/// Typed errors.
+/// The errors of the input, the construction and the files (Error.h has their base).
 #ifndef POLYBLEND_INVALID_INPUT_H
 #define POLYBLEND_INVALID_INPUT_H
 
+#include <polyblend/Error.h>
+
 #include <cstddef>
-#include <stdexcept>
 #include <string>
 
 namespace polyblend {
@@ -13,14 +14,14 @@ namespace polyblend {
 /// that do not correspond, a malformed file. `shape()` and `vertex()` locate
 /// the problem (`npos` when it concerns no single shape or vertex) and
 /// `reason()` says what is wrong; `what()` is the full one-line message.
-class Invalid_input : public std::invalid_argument {
+class Invalid_input : public Error {
  public:
   /// The shape or vertex of a problem that concerns no single one.
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   /// `what()` becomes "shape S, vertex V: reason", leaving out the parts that are `npos`.
   Invalid_input(std::size_t shape, std::size_t vertex, const std::string& reason)
-      : std::invalid_argument(compose(shape, vertex, reason)), shape_(shape), vertex_(vertex), reason_(reason) {}
+      : Error(compose(shape, vertex, reason)), shape_(shape), vertex_(vertex), reason_(reason) {}
 
   /// The index of the offending shape in the input, or `npos`.
   std::size_t shape() const noexcept { return shape_; }
@@ -43,16 +44,16 @@ class Invalid_input : public std::invalid_argument {
 
 /// A construction that cannot finish within its limits (the cap on created
 /// vertices, or no removable vertex and no corner that can be cut).
-class Construction_error : public std::runtime_error {
+class Construction_error : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 /// A file that cannot be read: the message names the file and, where it
 /// applies, the line or the JSON field.
-class File_error : public std::runtime_error {
+class File_error : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 }  // namespace polyblend

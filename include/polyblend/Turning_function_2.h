@@ -43,7 +43,7 @@ struct Turning_function {
 /// starting at the same vertex 0: `p0, p(n-1), ..., p1`, so a polygon and its
 /// reversal have the same turning function.
 ///
-/// Throws Invalid_input (a `std::invalid_argument`) naming the vertex for
+/// Throws Invalid_input (a polyblend::Error) naming the vertex for
 /// fewer than 3 vertices, a non-finite coordinate, a zero-length edge (vertex
 /// `v` equal to vertex `v+1`, or the last equal to the first), or an area
 /// that is zero or too small for its sign to be known in double precision.
@@ -96,8 +96,8 @@ Turning_distance_result turning_function_distance_brute_force(const Polygon_2d& 
 /// The objective for a given shift and rotation, without minimising:
 /// `sqrt( integral_0^1 (Theta_P(s + shift) - Theta_Q(s) + rotation)^2 ds )`.
 /// Any finite `shift` is accepted (`Theta_P(s + 1) = Theta_P(s) + 2 pi`).
-/// Throws `std::invalid_argument` for a non-finite shift or rotation, and
-/// Invalid_input for a polygon that `turning_function` refuses.
+/// Throws Invalid_input for a non-finite shift or rotation, and for a
+/// polygon that `turning_function` refuses.
 double turning_function_distance_at(const Polygon_2d& P, const Polygon_2d& Q, double shift, double rotation);
 
 /// The turning-function distance between two ranges of points of any type;

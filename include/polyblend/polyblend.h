@@ -8,6 +8,7 @@
 #include <polyblend/Compatible_hierarchy_2.h>
 #include <polyblend/check_simple.h>
 #include <polyblend/Compatible_hierarchy_traits_2.h>
+#include <polyblend/Error.h>
 #include <polyblend/Hierarchy_topology.h>
 #include <polyblend/Invalid_input.h>
 #include <polyblend/Numeric_hierarchy.h>

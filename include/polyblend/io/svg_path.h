@@ -44,8 +44,8 @@ struct Svg_path_options {
 /// Throws File_error: "source: character N of the path data: reason" for
 /// malformed data (N counts from 1), "source: reason" when the chosen
 /// contour does not exist or has fewer than 3 vertices, or no contour
-/// encloses an area. Throws std::invalid_argument for a negative or
-/// non-finite tolerance.
+/// encloses an area. Throws Invalid_input for a negative or non-finite
+/// tolerance.
 Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options = {},
                          const std::string& source = "path");
 
