@@ -509,7 +509,6 @@ void add_stats(CLI::App& app, int& exit_code) {
   sub->callback([cmd, &exit_code] {
     if (cmd->inputs.size() < 2) throw CLI::ValidationError("shapes", "give at least two shapes");
     const std::vector<Polygon_2d> shapes = read_shapes(cmd->inputs);
-    Construction_flags quiet = cmd->construction;
     std::cout << std::left << std::setw(48) << "shapes" << std::right << std::setw(8) << "levels" << std::setw(11)
               << "triangles" << std::setw(10) << "inserted" << std::setw(9) << "d_max" << '\n';
     auto row = [&](const std::vector<std::size_t>& members) {
@@ -521,7 +520,7 @@ void add_stats(CLI::App& app, int& exit_code) {
         subset.push_back(shapes[m]);
         label += (label.empty() ? "" : " + ") + stem_of(cmd->inputs[m]);
       }
-      const auto h = build<Epick_hierarchy_traits>(paths, subset, quiet);
+      const auto h = build<Epick_hierarchy_traits>(paths, subset, cmd->construction);
       std::ostringstream d;
       d << std::fixed << std::setprecision(3) << h.statistics().d_max;
       std::cout << std::left << std::setw(48) << label << std::right << std::setw(8) << h.level_count() << std::setw(11)

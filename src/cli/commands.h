@@ -4,19 +4,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include <stdexcept>
 #include <string>
 
 namespace polyblend::cli {
 
 /// Exit codes: 0 success, 1 processing or verification failure, 2 bad input or usage.
 enum Exit_code { success = 0, failure = 1, bad_input = 2 };
-
-/// A failure of the processing itself (exit code 1), not of the input.
-class Processing_failure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Adds every subcommand to `app`; each stores its exit code in `exit_code`.
 void add_commands(CLI::App& app, int& exit_code);

@@ -20,9 +20,6 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "polyblend: error: " << e.what() << " (see --help)\n";
     return cli::bad_input;
-  } catch (const cli::Processing_failure& e) {
-    std::cerr << "polyblend: error: " << e.what() << '\n';
-    return cli::failure;
   } catch (const Construction_error& e) {
     std::cerr << "polyblend: error: " << e.what() << '\n';
     return cli::failure;

@@ -55,15 +55,6 @@ class Alive_ring {
     alive_.pop_back();
   }
 
-  /// Makes a removed vertex alive again between its old neighbours (which
-  /// must be adjacent again): the inverse of `erase`.
-  void restore(Vertex_id v) {
-    next_[prev_[v]] = v;
-    prev_[next_[v]] = v;
-    alive_[v] = true;
-    ++size_;
-  }
-
   /// The alive ids in boundary order, starting at the smallest alive id.
   std::vector<Vertex_id> sequence() const {
     std::vector<Vertex_id> out;
