@@ -38,14 +38,16 @@ Polygon_2d measured_copy(const Polygon_2d& shape, std::size_t size) {
 }  // namespace
 
 // The pairs are independent and each takes O(m n log(m n)): they are shared
-// among the hardware threads. The maximum does not depend on the order.
-double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size) {
+// among the threads. The maximum does not depend on the order.
+double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size,
+                                std::size_t threads) {
   std::vector<Polygon_2d> copies;
   for (const Polygon_2d& shape : shapes) copies.push_back(measured_copy(shape, resample_size));
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t a = 0; a < copies.size(); ++a)
     for (std::size_t b = a + 1; b < copies.size(); ++b) pairs.push_back({a, b});
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), pairs.size()));
+  const std::size_t allowed = threads > 0 ? threads : std::thread::hardware_concurrency();
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(allowed, pairs.size()));
   const auto largest_of_every = [&](std::size_t first) {
     double largest = 0.0;
     for (std::size_t k = first; k < pairs.size(); k += workers)

@@ -348,3 +348,17 @@ TEST(Construction, CapOnCreatedVerticesGivesAClearError) {
   }
   FAIL() << "no random set needed forced refinement";
 }
+
+// d_max shares the pairs of shapes among the threads; how many does not
+// change the hierarchy.
+TEST(Construction, ThreadCountDoesNotChangeTheHierarchy) {
+  const auto shapes = load_set<Epick>("letters-M-5fonts-n120");  // 10 pairs
+  Compatible_hierarchy_options one, three;
+  one.threads = 1;
+  three.threads = 3;
+  const Hierarchy a(shapes, one), b(shapes, three), c(shapes);
+  EXPECT_GT(a.statistics().d_max, 0.0);
+  EXPECT_EQ(a.statistics().d_max, b.statistics().d_max);
+  EXPECT_EQ(a.statistics().d_max, c.statistics().d_max);
+  EXPECT_EQ(a.topology().triangles(), b.topology().triangles());
+}

@@ -70,6 +70,11 @@ struct Compatible_hierarchy_options {
   /// many for computing d_max, which costs O(m n log(m n)) per pair; a
   /// resampled copy that folds back (its total turn is not 2 pi) is not used.
   std::size_t d_max_resample_size = 4000;
+  /// The most threads that computing d_max may use, the calling one
+  /// included: its pairs of shapes are shared among them. 0, the default,
+  /// means std::thread::hardware_concurrency(); 1 starts no thread. The
+  /// result does not depend on it.
+  std::size_t threads = 0;
   /// The most vertices the construction may create (size refinement and
   /// forced refinement together); 0 means 4 N + 1024 plus the size budget.
   /// Size refinement on its own adds at most N d_max vertices (the size
@@ -115,6 +120,8 @@ class Compatible_hierarchy_2 {
   /// Builds the hierarchies of `shapes`. Throws Invalid_input for shapes that
   /// are not simple polygons of the same vertex count (each may be CW or
   /// CCW), and Construction_error when the construction exceeds its cap.
+  /// Computing d_max for three or more shapes shares their pairs among up to
+  /// `options.threads` threads (one per core by default).
   explicit Compatible_hierarchy_2(std::vector<Polygon> shapes, const Compatible_hierarchy_options& options = {},
                                   const Traits& traits = Traits());
 
@@ -154,9 +161,11 @@ class Compatible_hierarchy_2 {
 
 /// The largest turning-function distance between two of `shapes` (0 for one
 /// shape), on copies resampled to `resample_size` vertices where larger.
-/// The pairs are computed on up to std::thread::hardware_concurrency()
-/// threads; the result does not depend on how many.
-double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size);
+/// The pairs are computed on up to `threads` threads, the calling one
+/// included (0: std::thread::hardware_concurrency()); the result does not
+/// depend on how many.
+double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size,
+                                std::size_t threads = 0);
 
 /// Throws Invalid_input unless every shape is a simple polygon with at least
 /// 3 vertices, finite coordinates, no repeated vertex and nonzero area, and

@@ -44,6 +44,8 @@ void Construction_flags::add_to(CLI::App* sub) {
   // The check refuses a negative count, which the conversion would wrap around.
   sub->add_option("--max-created", max_created, "Cap on created vertices (default 4 N + 1024 + the size budget)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--threads", threads, "Threads for computing d_max, this one included (default 0: one per core)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
@@ -65,6 +67,7 @@ Compatible_hierarchy_options Construction_flags::options() const {
   o.size_restriction = !no_size_restriction;
   if (d_max >= 0) o.d_max = d_max;
   o.max_created_vertices = max_created;
+  o.threads = threads;
   o.progress = progress_display("building");
   return o;
 }

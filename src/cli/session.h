@@ -44,9 +44,10 @@ struct Construction_flags {
   bool no_size_restriction = false;
   double d_max = -1;
   std::size_t max_created = 0;
+  std::size_t threads = 0;
 
-  /// Adds --removal-order, --schedule, --no-size-restriction, --dmax and
-  /// --max-created to `sub`.
+  /// Adds --removal-order, --schedule, --no-size-restriction, --dmax,
+  /// --max-created and --threads to `sub`.
   void add_to(CLI::App* sub);
   /// The construction options these flags ask for.
   Compatible_hierarchy_options options() const;

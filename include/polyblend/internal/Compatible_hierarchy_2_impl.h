@@ -75,7 +75,7 @@ Compatible_hierarchy_2<Traits>::Compatible_hierarchy_2(std::vector<Polygon> shap
     std::vector<Polygon_2d> copies(shapes.size());
     for (std::size_t s = 0; s < shapes.size(); ++s)
       for (const Point_2& p : shapes[s]) copies[s].push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
-    effective.d_max = largest_turning_distance(copies, effective.d_max_resample_size);
+    effective.d_max = largest_turning_distance(copies, effective.d_max_resample_size, effective.threads);
   }
   internal::Hierarchy_builder<Traits> builder(std::move(shapes), effective, traits_);
   builder.run();
