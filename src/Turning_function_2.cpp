@@ -455,7 +455,7 @@ double turning_function_distance(const Polygon_2d& P, const Polygon_2d& Q) {
   return turning_function_distance_details(P, Q).distance;
 }
 
-Turning_distance_result turning_function_distance_brute_force(const Polygon_2d& P, const Polygon_2d& Q) {
+Turning_distance_result testing::turning_function_distance_brute_force(const Polygon_2d& P, const Polygon_2d& Q) {
   const Turning_function fP = checked_turning_function(P, 0);
   const Turning_function fQ = checked_turning_function(Q, 1);
   // The minimum over all shifts is at a critical shift (see the sweep above).

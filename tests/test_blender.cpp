@@ -287,10 +287,19 @@ struct Columns {
       left.push_back(m.apex_left ? 1 : 0);
     }
   }
-  internal::Triangle_columns view() const {
-    return {at_apex.data(), at_start.data(), at_end.data(), angle.data(), left.data()};
-  }
 };
+
+using Blended_triangle = internal::Blended<double>;
+
+// The paper's blend of the triangles of `n` shapes with the normalised
+// weights `w`, one triangle at a time, as the Blender's lanes blend two.
+Blended_triangle blend_triangle(std::size_t n, const double* w, const Columns& c) {
+  const auto sample = [&](std::size_t s) {
+    return internal::Shape_sample<double, bool>{w[s],          c.left[s] != 0, c.at_apex[s],
+                                                c.at_start[s], c.at_end[s],    c.angle[s]};
+  };
+  return internal::blend_samples(n, sample, c.angle[internal::heaviest_shape(n, w)]);
+}
 
 TEST(TriangleBlend, OneShapeGivesItsOwnTriangleEvenWhenFlat) {
   // u, v, w with base u -> w from (-1, 0) to (1, 0); apexes from clearly
@@ -299,7 +308,7 @@ TEST(TriangleBlend, OneShapeGivesItsOwnTriangleEvenWhenFlat) {
   for (const Point_2d& v : apexes) {
     const Columns c({{{{-1, 0}, v, {1, 0}}}});
     const double one = 1.0;
-    const internal::Blended_triangle b = internal::blend_triangle(1, &one, c.view());
+    const Blended_triangle b = blend_triangle(1, &one, c);
     EXPECT_NEAR(b.shape.base, 2.0, 1e-15);
     EXPECT_NEAR(b.shape.apex.x, v.x, 4e-16 * (1 + std::abs(v.x))) << v.x << " " << v.y;
     EXPECT_NEAR(b.shape.apex.y, v.y, 4e-16 * (1 + std::abs(v.y)) + 1e-3 * std::abs(v.y)) << v.x << " " << v.y;
@@ -314,7 +323,7 @@ TEST(TriangleBlend, MirroredApexPassesThroughTheBaseLine) {
   for (int i = 0; i <= 20; ++i) {
     const double t = i / 20.0;
     const double w[2] = {1 - t, t};
-    const internal::Blended_triangle b = internal::blend_triangle(2, w, c.view());
+    const Blended_triangle b = blend_triangle(2, w, c);
     EXPECT_LT(b.shape.apex.y, previous_y) << "t = " << t;
     EXPECT_NEAR(b.shape.apex.y, 1.5 * (1 - 2 * t), 1e-14);
     EXPECT_NEAR(b.shape.apex.x, 0.4, 1e-14) << "the apex moves straight through the base line";
@@ -322,13 +331,13 @@ TEST(TriangleBlend, MirroredApexPassesThroughTheBaseLine) {
     previous_y = b.shape.apex.y;
   }
   const double half[2] = {0.5, 0.5};
-  EXPECT_NEAR(internal::blend_triangle(2, half, c.view()).shape.apex.y, 0.0, 1e-15);
+  EXPECT_NEAR(blend_triangle(2, half, c).shape.apex.y, 0.0, 1e-15);
 }
 
 TEST(TriangleBlend, EdgeLengthsAreAveragedWithinASideGroup) {
   const Columns c({{{{-1, 0}, {0, 1}, {1, 0}}}, {{{-2, 0}, {1, 3}, {2, 0}}}});
   const double w[2] = {0.25, 0.75};
-  const internal::Blended_triangle b = internal::blend_triangle(2, w, c.view());
+  const Blended_triangle b = blend_triangle(2, w, c);
   const double base = 0.25 * 2 + 0.75 * 4;
   const double p = 0.25 * std::sqrt(2.0) + 0.75 * std::hypot(3.0, 3.0);
   const double q = 0.25 * std::sqrt(2.0) + 0.75 * std::hypot(1.0, 3.0);
@@ -342,10 +351,10 @@ TEST(TriangleBlend, AnglesNearPiDoNotCancel) {
   // Base directions -pi + 0.01 and pi - 0.01: nearly the same direction.
   const Columns c({{{{0.5, 0.005}, {0, 1}, {-0.5, -0.005}}}, {{{0.5, -0.005}, {0, -1}, {-0.5, 0.005}}}});
   const double w[2] = {0.5, 0.5};
-  const double angle = internal::blend_triangle(2, w, c.view()).angle;
+  const double angle = blend_triangle(2, w, c).angle;
   EXPECT_NEAR(std::abs(angle), pi, 1e-12) << "the naive mean would be 0";
   const double w2[2] = {0.25, 0.75};  // ref = shape 1, at pi - 0.01
-  EXPECT_NEAR(internal::blend_triangle(2, w2, c.view()).angle, c.angle[1] + 0.25 * (c.angle[0] - c.angle[1] + 2 * pi),
+  EXPECT_NEAR(blend_triangle(2, w2, c).angle, c.angle[1] + 0.25 * (c.angle[0] - c.angle[1] + 2 * pi),
               1e-12);
 }
 
@@ -550,7 +559,7 @@ TEST(TriangleBlend, FrameBlendIsLinearInTheBaseFrame) {
       for (double t : {0.0, 0.25, 0.5, 1.0}) {
         const internal::Frame_sample<double> samples[] = {{1 - t, ma.base, ma.apex_x, ma.apex_y, 0.0},
                                                           {t, mb.base, mb.apex_x, mb.apex_y, 1.0}};
-        const internal::Blended_triangle out =
+        const Blended_triangle out =
             internal::blend_frame_samples(std::size_t{2}, [&](std::size_t s) { return samples[s]; }, 0.0);
         EXPECT_NEAR(out.shape.base, 2 * (1 - t) + 4 * t, 1e-14);
         EXPECT_NEAR(out.shape.apex.x, (1 - t) * a.x + t * 2 * b.x, 1e-14);

@@ -293,7 +293,7 @@ TEST(TurningDistance, UnitSquareAgainstEquilateralTriangle) {
   const double expected = pi / 6.0 * std::sqrt(23.0 / 12.0);
   EXPECT_NEAR(turning_function_distance(unit_square, triangle), expected, 1e-12);
   EXPECT_NEAR(turning_function_distance(triangle, unit_square), expected, 1e-12);
-  EXPECT_NEAR(turning_function_distance_brute_force(unit_square, triangle).distance, expected, 1e-12);
+  EXPECT_NEAR(polyblend::testing::turning_function_distance_brute_force(unit_square, triangle).distance, expected, 1e-12);
 }
 
 TEST(TurningDistance, ZeroForExactlySimilarCopies) {
@@ -350,7 +350,7 @@ TEST(TurningDistance, FastMatchesBruteForce) {
     const Polygon_2d P = random_star_polygon(random);
     const Polygon_2d Q = random_star_polygon(random);
     const Turning_distance_result fast = turning_function_distance_details(P, Q);
-    const Turning_distance_result slow = turning_function_distance_brute_force(P, Q);
+    const Turning_distance_result slow = polyblend::testing::turning_function_distance_brute_force(P, Q);
     EXPECT_GE(fast.distance, 0.0);
     EXPECT_NEAR(fast.distance, slow.distance, 1e-9) << "round " << round;
   }
@@ -365,7 +365,7 @@ TEST(TurningDistance, FastMatchesBruteForceForNearlySimilarShapes) {
     Polygon_2d Q = P;
     for (Point_2d& q : Q) q = {q.x + 1e-9 * (uniform(random) - 0.5), q.y + 1e-9 * (uniform(random) - 0.5)};
     const double fast = turning_function_distance(P, Q);
-    const double slow = turning_function_distance_brute_force(P, Q).distance;
+    const double slow = polyblend::testing::turning_function_distance_brute_force(P, Q).distance;
     EXPECT_LT(fast, 1e-3) << "round " << round;
     EXPECT_NEAR(fast, slow, 1e-9) << "round " << round;
   }
@@ -388,7 +388,7 @@ TEST(TurningDistance, FastMatchesBruteForceOverManyBlocksOfEvents) {
     const Polygon_2d P = make(round.m);
     const Polygon_2d Q = make(round.n);
     const Turning_distance_result fast = turning_function_distance_details(P, Q);
-    const Turning_distance_result slow = turning_function_distance_brute_force(P, Q);
+    const Turning_distance_result slow = polyblend::testing::turning_function_distance_brute_force(P, Q);
     EXPECT_NEAR(fast.distance, slow.distance, 1e-9) << round.m << " x " << round.n;
     EXPECT_NEAR(turning_function_distance(Q, P), slow.distance, 1e-9) << round.m << " x " << round.n;
   }
@@ -507,7 +507,7 @@ TEST(TurningDistance, ErrorsNameTheShape) {
     EXPECT_EQ(e.shape(), 1u);
   }
   try {
-    turning_function_distance_brute_force(degenerate, unit_square);
+    polyblend::testing::turning_function_distance_brute_force(degenerate, unit_square);
     ADD_FAILURE() << "no Invalid_input thrown";
   } catch (const Invalid_input& e) {
     EXPECT_EQ(e.shape(), 0u);

@@ -88,10 +88,16 @@ Turning_distance_result turning_function_distance_details(const Polygon_2d& P, c
 /// `turning_function_distance_details(P, Q).distance`. Symmetric in P and Q.
 double turning_function_distance(const Polygon_2d& P, const Polygon_2d& Q);
 
+/// Testing hooks: slow reference implementations that the tests check the
+/// library against. Not meant for production use.
+namespace testing {
+
 /// The same minimisation as `turning_function_distance_details`, done slowly
 /// and plainly: the objective is evaluated from scratch, in `O(m + n)`, at each
-/// of the `m n` critical shifts. `O(m n (m + n))` time; a reference for tests.
+/// of the `m n` critical shifts. `O(m n (m + n))` time.
 Turning_distance_result turning_function_distance_brute_force(const Polygon_2d& P, const Polygon_2d& Q);
+
+}  // namespace testing
 
 /// The objective for a given shift and rotation, without minimising:
 /// `sqrt( integral_0^1 (Theta_P(s + shift) - Theta_Q(s) + rotation)^2 ds )`.

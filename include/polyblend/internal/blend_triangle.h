@@ -33,8 +33,8 @@ namespace polyblend {
 namespace internal {
 
 /// The blend formulas below are templates over the number type V: double
-/// for one triangle (`blend_triangle`), or lanes that hold the same quantity
-/// of several triangles side by side (the frame, src/Blender.cpp). Lanes
+/// for one triangle (the tests), or lanes that hold the same quantity of two
+/// triangles side by side (the frame, src/Blender.cpp and src/Lanes.h). Lanes
 /// provide the same operations, a comparison gives a lane mask, `select`
 /// picks by it; both compute the same results.
 inline double select(bool c, double a, double b) { return c ? a : b; }
@@ -247,25 +247,6 @@ inline Blended<V> blend_frame_samples(Count n, const Sample& sample, V ref_angle
   }
   sum.angle += ref_angle;
   return sum;
-}
-
-/// The per-shape data of one triangle, one entry per shape in each array.
-struct Triangle_columns {
-  const double* at_apex;
-  const double* at_start;
-  const double* at_end;
-  const double* angle;  ///< relative angle of the base edge
-  const unsigned char* apex_left;
-};
-
-using Blended_triangle = Blended<double>;
-
-/// Blends the triangles of `n` shapes with the normalised weights `w`.
-inline Blended_triangle blend_triangle(std::size_t n, const double* w, const Triangle_columns& c) {
-  const auto sample = [&](std::size_t s) {
-    return Shape_sample<double, bool>{w[s], c.apex_left[s] != 0, c.at_apex[s], c.at_start[s], c.at_end[s], c.angle[s]};
-  };
-  return blend_samples(n, sample, c.angle[heaviest_shape(n, w)]);
 }
 
 }  // namespace internal
