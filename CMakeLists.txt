@@ -12,7 +12,7 @@ option(POLYBLEND_BUILD_TESTS "Build the test suite" ON)
 option(POLYBLEND_BUILD_EXAMPLES "Build the examples" ON)
 option(POLYBLEND_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POLYBLEND_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
-option(POLYBLEND_PORTABLE_LANES "Blend with plain C++ lanes even where SSE2 is there (src/Lanes.h)" OFF)
+option(POLYBLEND_PORTABLE_LANES "Blend with plain C++ lanes even where SSE2 is there (src/blend/Lanes.h)" OFF)
 include(cmake/sanitizers.cmake)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -32,30 +32,35 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 # The library: the exact construction world (CGAL) and the numeric blend
 # world share one target; the default kernels are instantiated once here.
 add_library(polyblend
-  src/Compatible_hierarchy_2.cpp
-  src/verify_hierarchy.cpp
-  src/Hierarchy_topology.cpp
-  src/io/poly.cpp
-  src/io/hierarchy_json.cpp
-  src/io/svg.cpp
-  src/io/wkt.cpp
-  src/io/png.cpp
+  # base: topology, simplicity, measures
+  src/base/Hierarchy_topology.cpp
+  src/base/exact_segments.cpp
+  src/base/Simplicity_sweep.cpp
+  src/base/check_simple.cpp
+  src/base/shape_measures.cpp
+  # correspondence: turning functions, resampling
+  src/correspondence/Turning_function_2.cpp
+  src/correspondence/resample.cpp
+  # hierarchy: the exact construction and its verification
+  src/hierarchy/largest_turning_distance.cpp
+  src/hierarchy/Compatible_hierarchy_2.cpp
+  src/hierarchy/verify_hierarchy.cpp
+  # blend: the numeric copy, weights, the blend and its repair
+  src/blend/Numeric_hierarchy.cpp
+  src/blend/Weight_field.cpp
+  src/blend/Blender.cpp
+  src/blend/Level_repair.cpp
+  # io: files in and out
   src/io/text_file.cpp
-  src/Numeric_hierarchy.cpp
-  src/Blender.cpp
-  src/shape_measures.cpp
-  src/Turning_function_2.cpp
-  src/largest_turning_distance.cpp
-  src/resample.cpp
-  src/Weight_field.cpp
-  src/io/blend_spec.cpp
-  src/check_simple.cpp
-  src/exact_segments.cpp
-  src/Simplicity_sweep.cpp
-  src/Level_repair.cpp
+  src/io/poly.cpp
   src/io/wkt_reader.cpp
+  src/io/wkt.cpp
   src/io/svg_path.cpp
+  src/io/svg.cpp
   src/io/shape_file.cpp
+  src/io/png.cpp
+  src/io/hierarchy_json.cpp
+  src/io/blend_spec.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The blend with the portable lanes of src/Lanes.h, forced where SSE2 is
+# The blend with the portable lanes of src/blend/Lanes.h, forced where SSE2 is
 # there: the blend and repair tests in their own build folder, and the
 # blends of every small corpus set equal to those of the SSE2 build in
 # MAIN_BUILD to 1e-12 of the diagonal. Then, if the aarch64 cross compiler
@@ -23,8 +23,8 @@ if command -v aarch64-linux-gnu-g++ >/dev/null; then
   boost_only=$(mktemp -d)
   trap 'rm -rf "$boost_only"' EXIT
   ln -s /usr/include/boost "$boost_only/boost"
-  for source in Blender Numeric_hierarchy Hierarchy_topology shape_measures Simplicity_sweep Weight_field \
-                check_simple Level_repair; do
+  for source in blend/Blender blend/Numeric_hierarchy blend/Weight_field blend/Level_repair \
+                base/Hierarchy_topology base/shape_measures base/Simplicity_sweep base/check_simple; do
     aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude \
       -isystem "$boost_only" -c "src/$source.cpp" -o /dev/null
   done

@@ -34,7 +34,7 @@ namespace internal {
 
 /// The blend formulas below are templates over the number type V: double
 /// for one triangle (the tests), or lanes that hold the same quantity of two
-/// triangles side by side (the frame, src/Blender.cpp and src/Lanes.h). Lanes
+/// triangles side by side (the frame, src/blend/Blender.cpp and src/blend/Lanes.h). Lanes
 /// provide the same operations, a comparison gives a lane mask, `select`
 /// picks by it; both compute the same results.
 inline double select(bool c, double a, double b) { return c ? a : b; }
