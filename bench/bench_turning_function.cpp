@@ -1,6 +1,6 @@
 // The turning-function distance between two star-shaped polygons of N
 // vertices each: N^2 critical shifts.
-#include <polyblend/Turning_function_2.h>
+#include <polyblend/correspondence/Turning_function_2.h>
 
 #include <benchmark/benchmark.h>
 

@@ -6,9 +6,9 @@
 //   void morph_frame(benchmark::State&, const Numeric_hierarchy&);
 //   } }
 //   benchmark::RegisterBenchmark("morph/<set>", polyblend::bench::morph_frame, std::cref(h));
-#include <polyblend/Blender.h>
-#include <polyblend/Numeric_hierarchy.h>
-#include <polyblend/Weight_field.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
+#include <polyblend/blend/Weight_field.h>
 
 #include <benchmark/benchmark.h>
 

@@ -1,7 +1,7 @@
 // How the resampling size used for d_max changes d_max and the hierarchy:
 //   dmax_resampling SET_DIR [SIZE ...]   (0 = no resampling)
 // Prints, per size, d_max, its time, and the triangles and inserted vertices.
-#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/poly.h>
 
 #include <algorithm>

@@ -11,9 +11,9 @@
 // and any crash.
 #include "fuzz_input.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <cmath>
 #include <vector>

@@ -4,7 +4,7 @@
 #include "fuzz_input.h"
 
 #include <polyblend/io/hierarchy_json.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 namespace {
 

@@ -5,8 +5,8 @@
 #ifndef POLYBLEND_FUZZ_INPUT_H
 #define POLYBLEND_FUZZ_INPUT_H
 
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Invalid_input.h>
 
 #include <cstddef>
 #include <cstdint>

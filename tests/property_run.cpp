@@ -15,9 +15,9 @@
 // Prints the counts and every violation; exit 1 when there is one.
 #include "test_support.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/check_simple.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/base/check_simple.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <chrono>
 #include <optional>

@@ -3,8 +3,8 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Weight_field.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/blend/Weight_field.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/shape_file.h>

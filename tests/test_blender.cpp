@@ -3,11 +3,11 @@
 #include "allocation_counter.h"
 #include "test_geometry.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Invalid_input.h>
-#include <polyblend/numbers.h>
-#include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/internal/blend_triangle.h>
 
 #include <gtest/gtest.h>

@@ -3,13 +3,13 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/numbers.h>
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>
-#include <polyblend/resample.h>
+#include <polyblend/correspondence/resample.h>
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // meeting edges on hand-made ones.
 #include "test_support.h"
 
-#include <polyblend/check_simple.h>
+#include <polyblend/base/check_simple.h>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The command-line tool: exit codes 0 / 1 / 2 and messages that name the file.
-#include <polyblend/check_simple.h>
+#include <polyblend/base/check_simple.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 

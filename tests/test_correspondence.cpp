@@ -4,7 +4,7 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/resample.h>
+#include <polyblend/correspondence/resample.h>
 
 #include <gtest/gtest.h>
 

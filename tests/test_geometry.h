@@ -2,8 +2,8 @@
 #ifndef POLYBLEND_TEST_GEOMETRY_H
 #define POLYBLEND_TEST_GEOMETRY_H
 
-#include <polyblend/Point_2d.h>
-#include <polyblend/shape_measures.h>
+#include <polyblend/base/Point_2d.h>
+#include <polyblend/base/shape_measures.h>
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 #include "test_support.h"
 
 #include <polyblend/io/hierarchy_json.h>
-#include <polyblend/numbers.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 

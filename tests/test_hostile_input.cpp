@@ -7,7 +7,7 @@
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // .poly reader (file and line) and the shape validation (shape and vertex).
 #include "test_support.h"
 
-#include <polyblend/Error.h>
+#include <polyblend/base/Error.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_path.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 

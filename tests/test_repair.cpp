@@ -3,10 +3,10 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/check_simple.h>
-#include <polyblend/shape_measures.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/base/check_simple.h>
+#include <polyblend/base/shape_measures.h>
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 // beyond it, where doubles cannot hold it.
 #include "test_support.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 

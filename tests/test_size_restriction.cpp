@@ -2,7 +2,7 @@
 // where shapes differ, none added where they do not.
 #include "test_support.h"
 
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 #ifndef POLYBLEND_TEST_SUPPORT_H
 #define POLYBLEND_TEST_SUPPORT_H
 
-#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/poly.h>
 
 #include <CGAL/Polygon_2_algorithms.h>

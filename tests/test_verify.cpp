@@ -3,7 +3,7 @@
 #include "test_support.h"
 
 #include <polyblend/io/hierarchy_json.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 #include "test_support.h"
 #include "view_server.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Weight_field.h>
-#include <polyblend/check_simple.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/blend/Weight_field.h>
+#include <polyblend/base/check_simple.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/poly.h>
 

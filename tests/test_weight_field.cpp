@@ -5,9 +5,9 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Weight_field.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Weight_field.h>
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include "test_geometry.h"
 
 #include <polyblend/io/svg_path.h>
-#include <polyblend/numbers.h>
+#include <polyblend/base/numbers.h>
 #include <polyblend/io/wkt.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,4 +1,4 @@
-#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/internal/Alive_ring.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include <polyblend/check_simple.h>
+#include <polyblend/base/check_simple.h>
 
 #include <polyblend/internal/Simplicity_sweep.h>
 

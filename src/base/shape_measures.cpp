@@ -1,5 +1,5 @@
-#include <polyblend/Invalid_input.h>
-#include <polyblend/shape_measures.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/shape_measures.h>
 
 #include <algorithm>
 #include <string>

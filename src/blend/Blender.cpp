@@ -1,9 +1,9 @@
-#include <polyblend/Blender.h>
-#include <polyblend/numbers.h>
-#include <polyblend/Invalid_input.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/internal/Level_repair.h>
 #include <polyblend/internal/blend_triangle.h>
-#include <polyblend/shape_measures.h>
+#include <polyblend/base/shape_measures.h>
 
 #include "Lanes.h"
 

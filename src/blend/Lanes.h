@@ -13,7 +13,7 @@
 #ifndef POLYBLEND_SRC_LANES_H
 #define POLYBLEND_SRC_LANES_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cmath>
 #include <cstdint>

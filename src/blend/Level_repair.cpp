@@ -1,8 +1,8 @@
-#include <polyblend/Blender.h>
+#include <polyblend/blend/Blender.h>
 #include <polyblend/internal/Level_repair.h>
 #include <polyblend/internal/Simplicity_sweep.h>
 #include <polyblend/internal/exact_segments.h>
-#include <polyblend/shape_measures.h>
+#include <polyblend/base/shape_measures.h>
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>

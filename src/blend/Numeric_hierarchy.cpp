@@ -1,7 +1,7 @@
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/internal/blend_triangle.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 
 #include <algorithm>
 #include <cmath>

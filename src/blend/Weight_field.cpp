@@ -1,5 +1,5 @@
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Weight_field.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Weight_field.h>
 #include <polyblend/internal/weight_rules.h>
 #include <polyblend/io/poly.h>
 

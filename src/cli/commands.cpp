@@ -2,20 +2,20 @@
 #include "session.h"
 #include "shape_files.h"
 
-#include <polyblend/Blender.h>
-#include <polyblend/Weight_field.h>
-#include <polyblend/check_simple.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/blend/Weight_field.h>
+#include <polyblend/base/check_simple.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/png.h>
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/Turning_function_2.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
-#include <polyblend/limits.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/base/limits.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <chrono>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "commands.h"
 
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Invalid_input.h>
 
 #include <iostream>
 

@@ -4,8 +4,8 @@
 #include "shape_files.h"
 
 #include <polyblend/io/poly.h>
-#include <polyblend/limits.h>
-#include <polyblend/resample.h>
+#include <polyblend/base/limits.h>
+#include <polyblend/correspondence/resample.h>
 
 #include <algorithm>
 #include <filesystem>

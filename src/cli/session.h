@@ -4,11 +4,11 @@
 #ifndef POLYBLEND_CLI_SESSION_H
 #define POLYBLEND_CLI_SESSION_H
 
-#include <polyblend/Blender.h>
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Numeric_hierarchy.h>
-#include <polyblend/Weight_field.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
+#include <polyblend/blend/Weight_field.h>
 #include <polyblend/io/blend_spec.h>
 
 #include "shape_files.h"

@@ -1,7 +1,7 @@
 #include "shape_files.h"
 
 #include <polyblend/io/shape_file.h>
-#include <polyblend/resample.h>
+#include <polyblend/correspondence/resample.h>
 
 #include <algorithm>
 #include <iostream>

@@ -3,8 +3,8 @@
 #ifndef POLYBLEND_CLI_SHAPE_FILES_H
 #define POLYBLEND_CLI_SHAPE_FILES_H
 
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
-#include <polyblend/Turning_function_2.h>
-#include <polyblend/numbers.h>
+#include <polyblend/correspondence/Turning_function_2.h>
+#include <polyblend/base/numbers.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include <polyblend/Turning_function_2.h>
-#include <polyblend/check_simple.h>
-#include <polyblend/resample.h>
+#include <polyblend/correspondence/Turning_function_2.h>
+#include <polyblend/base/check_simple.h>
+#include <polyblend/correspondence/resample.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>

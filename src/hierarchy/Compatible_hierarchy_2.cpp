@@ -1,5 +1,5 @@
 // The default kernels' instantiations, compiled once for every user.
-#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 
 namespace polyblend {
 

@@ -1,7 +1,7 @@
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/numbers.h>
-#include <polyblend/Turning_function_2.h>
-#include <polyblend/resample.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/correspondence/Turning_function_2.h>
+#include <polyblend/correspondence/resample.h>
 
 #include <algorithm>
 #include <cmath>

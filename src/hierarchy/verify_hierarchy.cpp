@@ -1,4 +1,4 @@
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 namespace polyblend {
 

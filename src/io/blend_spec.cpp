@@ -1,6 +1,6 @@
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/internal/weight_rules.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/shape_file.h>
 

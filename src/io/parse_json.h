@@ -3,9 +3,9 @@
 #ifndef POLYBLEND_SRC_IO_PARSE_JSON_H
 #define POLYBLEND_SRC_IO_PARSE_JSON_H
 
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/internal/read_text.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/io/png.h>
 #include <polyblend/io/svg.h>
 

@@ -1,6 +1,6 @@
 #include <polyblend/io/poly.h>
 #include <polyblend/internal/quoted.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 #include <polyblend/io/text_file.h>
 
 #include <charconv>

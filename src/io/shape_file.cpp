@@ -1,6 +1,6 @@
 #include <polyblend/io/shape_file.h>
 
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>

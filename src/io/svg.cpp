@@ -1,4 +1,4 @@
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg.h>
 #include <polyblend/io/text_file.h>

@@ -1,7 +1,7 @@
 #include <polyblend/io/svg_path.h>
-#include <polyblend/numbers.h>
+#include <polyblend/base/numbers.h>
 #include <polyblend/internal/read_text.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 
 #include <algorithm>
 #include <array>

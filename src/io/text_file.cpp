@@ -1,7 +1,7 @@
-#include <polyblend/Invalid_input.h>
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/internal/read_text.h>
 #include <polyblend/io/text_file.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 
 #include <fstream>
 #include <istream>

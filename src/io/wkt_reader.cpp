@@ -1,6 +1,6 @@
 #include <polyblend/internal/quoted.h>
 #include <polyblend/internal/read_text.h>
-#include <polyblend/limits.h>
+#include <polyblend/base/limits.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/wkt.h>
 

@@ -2,7 +2,7 @@
 #ifndef POLYBLEND_INTERNAL_ALIVE_RING_H
 #define POLYBLEND_INTERNAL_ALIVE_RING_H
 
-#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/base/Hierarchy_topology.h>
 
 #include <cstddef>
 #include <vector>

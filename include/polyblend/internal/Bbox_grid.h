@@ -8,7 +8,7 @@
 #ifndef POLYBLEND_INTERNAL_BBOX_GRID_H
 #define POLYBLEND_INTERNAL_BBOX_GRID_H
 
-#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/base/Hierarchy_topology.h>
 
 #include <CGAL/Bbox_2.h>
 

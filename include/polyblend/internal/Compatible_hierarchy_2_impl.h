@@ -2,7 +2,7 @@
 #ifndef POLYBLEND_INTERNAL_COMPATIBLE_HIERARCHY_2_IMPL_H
 #define POLYBLEND_INTERNAL_COMPATIBLE_HIERARCHY_2_IMPL_H
 
-#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/internal/Hierarchy_builder.h>
 
 #include <CGAL/Polygon_2_algorithms.h>

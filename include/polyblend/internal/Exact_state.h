@@ -6,7 +6,7 @@
 #ifndef POLYBLEND_INTERNAL_EXACT_STATE_H
 #define POLYBLEND_INTERNAL_EXACT_STATE_H
 
-#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/internal/Alive_ring.h>
 #include <polyblend/internal/Bbox_grid.h>
 

@@ -8,8 +8,8 @@
 #ifndef POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
 #define POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
 
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/numbers.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/base/numbers.h>
 #include <polyblend/internal/Exact_state.h>
 
 #include <CGAL/number_utils.h>

@@ -3,7 +3,7 @@
 #ifndef POLYBLEND_INTERNAL_LEVEL_REPAIR_H
 #define POLYBLEND_INTERNAL_LEVEL_REPAIR_H
 
-#include <polyblend/Numeric_hierarchy.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
 
 #include <cstddef>
 #include <memory>

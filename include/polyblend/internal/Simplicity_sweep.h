@@ -3,7 +3,7 @@
 #ifndef POLYBLEND_INTERNAL_SIMPLICITY_SWEEP_H
 #define POLYBLEND_INTERNAL_SIMPLICITY_SWEEP_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -23,8 +23,8 @@
 #ifndef POLYBLEND_INTERNAL_BLEND_TRIANGLE_H
 #define POLYBLEND_INTERNAL_BLEND_TRIANGLE_H
 
-#include <polyblend/Point_2d.h>
-#include <polyblend/numbers.h>
+#include <polyblend/base/Point_2d.h>
+#include <polyblend/base/numbers.h>
 
 #include <cmath>
 #include <cstddef>

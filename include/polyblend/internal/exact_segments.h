@@ -4,7 +4,7 @@
 #ifndef POLYBLEND_INTERNAL_EXACT_SEGMENTS_H
 #define POLYBLEND_INTERNAL_EXACT_SEGMENTS_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 namespace polyblend {
 namespace internal {

@@ -3,7 +3,7 @@
 #define POLYBLEND_INTERNAL_VERIFY_HIERARCHY_IMPL_H
 
 #include <polyblend/internal/Exact_state.h>
-#include <polyblend/verify_hierarchy.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <CGAL/Polygon_2.h>
 

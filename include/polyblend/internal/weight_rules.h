@@ -4,7 +4,7 @@
 #ifndef POLYBLEND_INTERNAL_WEIGHT_RULES_H
 #define POLYBLEND_INTERNAL_WEIGHT_RULES_H
 
-#include <polyblend/Weight_field.h>
+#include <polyblend/blend/Weight_field.h>
 
 #include <cstddef>
 #include <optional>

@@ -4,8 +4,8 @@
 #ifndef POLYBLEND_IO_BLEND_SPEC_H
 #define POLYBLEND_IO_BLEND_SPEC_H
 
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Weight_field.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Weight_field.h>
 
 #include <cstddef>
 #include <iosfwd>

@@ -3,8 +3,8 @@
 #ifndef POLYBLEND_IO_HIERARCHY_JSON_H
 #define POLYBLEND_IO_HIERARCHY_JSON_H
 
-#include <polyblend/Compatible_hierarchy_2.h>
-#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/base/Hierarchy_topology.h>
 
 #include <CGAL/Fraction_traits.h>
 #include <CGAL/Lazy_exact_nt.h>

@@ -3,7 +3,7 @@
 #ifndef POLYBLEND_IO_PNG_H
 #define POLYBLEND_IO_PNG_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <string>
 #include <vector>

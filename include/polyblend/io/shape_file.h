@@ -4,7 +4,7 @@
 #ifndef POLYBLEND_IO_SHAPE_FILE_H
 #define POLYBLEND_IO_SHAPE_FILE_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <string>
 

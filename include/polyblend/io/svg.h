@@ -3,8 +3,8 @@
 #ifndef POLYBLEND_IO_SVG_H
 #define POLYBLEND_IO_SVG_H
 
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <sstream>
 #include <string>

@@ -3,8 +3,8 @@
 #ifndef POLYBLEND_IO_SVG_PATH_H
 #define POLYBLEND_IO_SVG_PATH_H
 
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
 #include <optional>

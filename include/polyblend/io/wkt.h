@@ -3,8 +3,8 @@
 #ifndef POLYBLEND_IO_WKT_H
 #define POLYBLEND_IO_WKT_H
 
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <iosfwd>
 #include <string>

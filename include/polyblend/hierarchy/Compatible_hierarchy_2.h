@@ -4,11 +4,11 @@
 #ifndef POLYBLEND_COMPATIBLE_HIERARCHY_2_H
 #define POLYBLEND_COMPATIBLE_HIERARCHY_2_H
 
-#include <polyblend/Compatible_hierarchy_traits_2.h>
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Numeric_hierarchy.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_traits_2.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -3,7 +3,7 @@
 #ifndef POLYBLEND_VERIFY_HIERARCHY_H
 #define POLYBLEND_VERIFY_HIERARCHY_H
 
-#include <polyblend/Compatible_hierarchy_2.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 
 #include <cstddef>
 #include <string>

@@ -3,7 +3,7 @@
 #ifndef POLYBLEND_INVALID_INPUT_H
 #define POLYBLEND_INVALID_INPUT_H
 
-#include <polyblend/Error.h>
+#include <polyblend/base/Error.h>
 
 #include <cstddef>
 #include <string>

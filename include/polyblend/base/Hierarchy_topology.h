@@ -9,7 +9,7 @@
 #ifndef POLYBLEND_HIERARCHY_TOPOLOGY_H
 #define POLYBLEND_HIERARCHY_TOPOLOGY_H
 
-#include <polyblend/Error.h>
+#include <polyblend/base/Error.h>
 
 #include <array>
 #include <cstddef>

@@ -8,11 +8,11 @@
 #ifndef POLYBLEND_BLENDER_H
 #define POLYBLEND_BLENDER_H
 
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Numeric_hierarchy.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
+#include <polyblend/base/Point_2d.h>
 #include <polyblend/internal/Simplicity_sweep.h>
-#include <polyblend/shape_measures.h>
+#include <polyblend/base/shape_measures.h>
 
 #include <array>
 #include <cstddef>

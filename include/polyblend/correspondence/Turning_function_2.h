@@ -10,8 +10,8 @@
 #ifndef POLYBLEND_TURNING_FUNCTION_2_H
 #define POLYBLEND_TURNING_FUNCTION_2_H
 
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <vector>
 

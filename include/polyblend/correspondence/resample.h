@@ -4,8 +4,8 @@
 #ifndef POLYBLEND_RESAMPLE_H
 #define POLYBLEND_RESAMPLE_H
 
-#include <polyblend/Invalid_input.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
 #include <vector>

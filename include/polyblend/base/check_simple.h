@@ -3,7 +3,7 @@
 #ifndef POLYBLEND_CHECK_SIMPLE_H
 #define POLYBLEND_CHECK_SIMPLE_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
 #include <string>

@@ -7,8 +7,8 @@
 #ifndef POLYBLEND_NUMERIC_HIERARCHY_H
 #define POLYBLEND_NUMERIC_HIERARCHY_H
 
-#include <polyblend/Hierarchy_topology.h>
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
 #include <cstdint>

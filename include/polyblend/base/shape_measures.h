@@ -6,7 +6,7 @@
 #ifndef POLYBLEND_SHAPE_MEASURES_H
 #define POLYBLEND_SHAPE_MEASURES_H
 
-#include <polyblend/Point_2d.h>
+#include <polyblend/base/Point_2d.h>
 
 #include <cmath>
 #include <cstddef>

@@ -10,8 +10,8 @@
 #ifndef POLYBLEND_WEIGHT_FIELD_H
 #define POLYBLEND_WEIGHT_FIELD_H
 
-#include <polyblend/Blender.h>
-#include <polyblend/Hierarchy_topology.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/base/Hierarchy_topology.h>
 
 #include <cstddef>
 #include <cstdint>
