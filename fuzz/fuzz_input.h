@@ -16,7 +16,7 @@
 
 namespace polyblend_fuzz {
 
-// The targets, one per file; tests/test_fuzz_regressions.cpp replays the
+// The targets, one per file; tests/reliability/test_fuzz_regressions.cpp replays the
 // inputs the fuzzers found through them.
 void poly_reader(const std::uint8_t* data, std::size_t size);
 void wkt_reader(const std::uint8_t* data, std::size_t size);

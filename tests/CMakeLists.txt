@@ -7,23 +7,24 @@ function(polyblend_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE polyblend::polyblend GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE POLYBLEND_TEST_DATA_DIR="${POLYBLEND_TEST_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-polyblend_test(test_hierarchy test_hierarchy.cpp)
-polyblend_test(test_local_tests test_local_tests.cpp)
-polyblend_test(test_blender test_blender.cpp)
-polyblend_test(test_blender_corpus test_blender_corpus.cpp)
-polyblend_test(test_verify test_verify.cpp)
-polyblend_test(test_input test_input.cpp)
-polyblend_test(test_turning_function test_turning_function.cpp)
-polyblend_test(test_weight_field test_weight_field.cpp)
-polyblend_test(test_blend_spec test_blend_spec.cpp)
+polyblend_test(test_hierarchy hierarchy/test_hierarchy.cpp)
+polyblend_test(test_local_tests hierarchy/test_local_tests.cpp)
+polyblend_test(test_blender blend/test_blender.cpp)
+polyblend_test(test_blender_corpus blend/test_blender_corpus.cpp)
+polyblend_test(test_verify hierarchy/test_verify.cpp)
+polyblend_test(test_input io/test_input.cpp)
+polyblend_test(test_turning_function correspondence/test_turning_function.cpp)
+polyblend_test(test_weight_field blend/test_weight_field.cpp)
+polyblend_test(test_blend_spec io/test_blend_spec.cpp)
 target_link_libraries(test_blend_spec PRIVATE nlohmann_json::nlohmann_json)
-polyblend_test(test_cli test_cli.cpp)
+polyblend_test(test_cli cli/test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE POLYBLEND_CLI="$<TARGET_FILE:polyblend_cli>")
 add_dependencies(test_cli polyblend_cli)
-polyblend_test(test_size_restriction test_size_restriction.cpp)
+polyblend_test(test_size_restriction hierarchy/test_size_restriction.cpp)
 
 # The installed package works for an outside project. Not in a sanitizer
 # build: the package does not carry the sanitizer runtime to its users.
@@ -32,10 +33,10 @@ if(NOT POLYBLEND_SANITIZE)
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
-polyblend_test(test_check_simple test_check_simple.cpp)
-polyblend_test(test_wkt_svg test_wkt_svg.cpp)
-polyblend_test(test_correspondence test_correspondence.cpp)
-polyblend_test(test_repair test_repair.cpp)
+polyblend_test(test_check_simple base/test_check_simple.cpp)
+polyblend_test(test_wkt_svg io/test_wkt_svg.cpp)
+polyblend_test(test_correspondence correspondence/test_correspondence.cpp)
+polyblend_test(test_repair blend/test_repair.cpp)
 
 # Every public API item is documented and the pages have no broken references
 # (checked by the plain build; the sanitizers have nothing to say about it).
@@ -46,7 +47,7 @@ if(TARGET doc AND NOT POLYBLEND_SANITIZE)
 endif()
 
 # polyblend view: the server's API in-process, then the page in a real browser.
-polyblend_test(test_view_server test_view_server.cpp)
+polyblend_test(test_view_server cli/test_view_server.cpp)
 target_link_libraries(test_view_server PRIVATE polyblend_cli_support PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
 # Playwright (tests/browser, `npm ci`) drives Debian's Chromium against
@@ -62,17 +63,18 @@ else()
   add_test(NAME view_browser COMMAND ${CMAKE_COMMAND} -E echo "no node")
   set_tests_properties(view_browser PROPERTIES DISABLED TRUE)
 endif()
-polyblend_test(test_hostile_input test_hostile_input.cpp)
-polyblend_test(test_robustness test_robustness.cpp)
+polyblend_test(test_hostile_input reliability/test_hostile_input.cpp)
+polyblend_test(test_robustness reliability/test_robustness.cpp)
 
 # The long property run: built with the tests, run by hand (doc/reliability.md).
-add_executable(property_run property_run.cpp)
+add_executable(property_run reliability/property_run.cpp)
 target_link_libraries(property_run PRIVATE polyblend::polyblend)
+target_include_directories(property_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(property_run PRIVATE POLYBLEND_TEST_DATA_DIR="${POLYBLEND_TEST_DATA_DIR}")
 
 # The inputs the fuzz targets found, replayed through the targets in every build.
 file(GLOB fuzz_target_sources ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
-polyblend_test(test_fuzz_regressions test_fuzz_regressions.cpp ${fuzz_target_sources})
+polyblend_test(test_fuzz_regressions reliability/test_fuzz_regressions.cpp ${fuzz_target_sources})
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(test_fuzz_regressions PRIVATE POLYBLEND_FUZZ_REPLAY
   POLYBLEND_FUZZ_SPEC_DIR="${PROJECT_SOURCE_DIR}/examples/specs")
