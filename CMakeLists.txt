@@ -66,6 +66,8 @@ add_library(polyblend::polyblend ALIAS polyblend)
 target_include_directories(polyblend PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
+# The private headers, by stage: never installed.
+target_include_directories(polyblend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # nlohmann-json is header-only and used in src/ only: nothing of it is exported.
 target_link_libraries(polyblend PUBLIC CGAL::CGAL Threads::Threads PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   $<BUILD_INTERFACE:PkgConfig::CAIRO>)

@@ -25,7 +25,7 @@ if command -v aarch64-linux-gnu-g++ >/dev/null; then
   ln -s /usr/include/boost "$boost_only/boost"
   for source in blend/Blender blend/Numeric_hierarchy blend/Weight_field blend/Level_repair \
                 base/Hierarchy_topology base/shape_measures base/Simplicity_sweep base/check_simple; do
-    aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude \
+    aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude -Isrc \
       -isystem "$boost_only" -c "src/$source.cpp" -o /dev/null
   done
   echo "aarch64: the numeric sources compile"

@@ -1,5 +1,5 @@
 #include <polyblend/internal/Simplicity_sweep.h>
-#include <polyblend/internal/exact_segments.h>
+#include "base/exact_segments.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include <polyblend/internal/exact_segments.h>
+#include "base/exact_segments.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -1,7 +1,7 @@
 #include <polyblend/blend/Blender.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/base/Invalid_input.h>
-#include <polyblend/internal/Level_repair.h>
+#include "blend/Level_repair.h"
 #include <polyblend/internal/blend_triangle.h>
 #include <polyblend/base/shape_measures.h>
 

@@ -1,7 +1,7 @@
 #include <polyblend/blend/Blender.h>
-#include <polyblend/internal/Level_repair.h>
+#include "blend/Level_repair.h"
 #include <polyblend/internal/Simplicity_sweep.h>
-#include <polyblend/internal/exact_segments.h>
+#include "base/exact_segments.h"
 #include <polyblend/base/shape_measures.h>
 
 #include <boost/geometry.hpp>

@@ -1,6 +1,6 @@
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/blend/Weight_field.h>
-#include <polyblend/internal/weight_rules.h>
+#include "blend/weight_rules.h"
 #include <polyblend/io/poly.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #include <polyblend/io/blend_spec.h>
-#include <polyblend/internal/weight_rules.h>
+#include "blend/weight_rules.h"
 #include <polyblend/base/limits.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/shape_file.h>

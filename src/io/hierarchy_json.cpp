@@ -1,5 +1,5 @@
 #include <polyblend/io/hierarchy_json.h>
-#include <polyblend/internal/quoted.h>
+#include "io/quoted.h"
 #include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
 

@@ -4,7 +4,7 @@
 #define POLYBLEND_SRC_IO_PARSE_JSON_H
 
 #include <polyblend/base/Invalid_input.h>
-#include <polyblend/internal/read_text.h>
+#include "io/read_text.h"
 #include <polyblend/base/limits.h>
 
 #include <nlohmann/json.hpp>

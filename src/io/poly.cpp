@@ -1,5 +1,5 @@
 #include <polyblend/io/poly.h>
-#include <polyblend/internal/quoted.h>
+#include "io/quoted.h"
 #include <polyblend/base/limits.h>
 #include <polyblend/io/text_file.h>
 

@@ -1,6 +1,6 @@
 #include <polyblend/io/svg_path.h>
 #include <polyblend/base/numbers.h>
-#include <polyblend/internal/read_text.h>
+#include "io/read_text.h"
 #include <polyblend/base/limits.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #include <polyblend/base/Invalid_input.h>
-#include <polyblend/internal/read_text.h>
+#include "io/read_text.h"
 #include <polyblend/io/text_file.h>
 #include <polyblend/base/limits.h>
 

@@ -1,5 +1,5 @@
-#include <polyblend/internal/quoted.h>
-#include <polyblend/internal/read_text.h>
+#include "io/quoted.h"
+#include "io/read_text.h"
 #include <polyblend/base/limits.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/wkt.h>
