@@ -21,8 +21,9 @@ const Hierarchy& bird_donkey() {
   return h;
 }
 
+// The traits are deduced from the points' kernel.
 Verification_result verify(const Hierarchy_topology& t, const std::vector<std::vector<Point>>& points) {
-  return verify_hierarchy<Epick_hierarchy_traits>(t, points);
+  return verify_hierarchy(t, points);
 }
 
 bool mentions(const Verification_result& r, const std::string& text) {

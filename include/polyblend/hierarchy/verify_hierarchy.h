@@ -5,6 +5,8 @@
 
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 
+#include <CGAL/Kernel_traits.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -49,6 +51,15 @@ template <class Traits>
 Verification_result verify_hierarchy(const Hierarchy_topology& topology,
                                      const std::vector<std::vector<typename Traits::Point_2>>& points,
                                      const Verification_options& options = {}, const Traits& traits = Traits());
+
+/// The same with the traits deduced from the point type, as CGAL deduces a
+/// kernel: Compatible_hierarchy_traits_2 of the point's kernel.
+template <class Point>
+Verification_result verify_hierarchy(const Hierarchy_topology& topology, const std::vector<std::vector<Point>>& points,
+                                     const Verification_options& options = {}) {
+  using Traits = Compatible_hierarchy_traits_2<typename CGAL::Kernel_traits<Point>::Kernel>;
+  return verify_hierarchy<Traits>(topology, points, options);
+}
 
 /// Checks a hierarchy built (or read) by this library.
 template <class Traits>
