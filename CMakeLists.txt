@@ -29,9 +29,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-# The library: the exact construction world (CGAL) and the numeric blend
-# world share one target; the default kernels are instantiated once here.
-add_library(polyblend
+# Three libraries, one per world (doc/index.md):
+#  - polyblend::numeric: points in doubles, correspondence, the numeric copy
+#    of a hierarchy, weights, the blend and its repair, files in and out.
+#    No CGAL, GMP or Cairo in its interface, its compile or its link.
+#  - polyblend::polyblend: the exact construction and verification (CGAL),
+#    with the default kernels instantiated once; the handover header joins it
+#    to the numeric world.
+#  - polyblend::pictures: SVG and PNG pictures, the only user of Cairo.
+add_library(polyblend_numeric
   # base: topology, simplicity, measures
   src/base/Hierarchy_topology.cpp
   src/base/exact_segments.cpp
@@ -41,10 +47,6 @@ add_library(polyblend
   # correspondence: turning functions, resampling
   src/correspondence/Turning_function_2.cpp
   src/correspondence/resample.cpp
-  # hierarchy: the exact construction and its verification
-  src/hierarchy/largest_turning_distance.cpp
-  src/hierarchy/Compatible_hierarchy_2.cpp
-  src/hierarchy/verify_hierarchy.cpp
   # blend: the numeric copy, weights, the blend and its repair
   src/blend/Numeric_hierarchy.cpp
   src/blend/Weight_field.cpp
@@ -56,27 +58,42 @@ add_library(polyblend
   src/io/wkt_reader.cpp
   src/io/wkt.cpp
   src/io/svg_path.cpp
-  src/io/svg.cpp
   src/io/shape_file.cpp
-  src/io/png.cpp
   src/io/hierarchy_json.cpp
   src/io/blend_spec.cpp
 )
-add_library(polyblend::polyblend ALIAS polyblend)
-target_include_directories(polyblend PUBLIC
+add_library(polyblend::numeric ALIAS polyblend_numeric)
+set_target_properties(polyblend_numeric PROPERTIES EXPORT_NAME numeric)
+target_include_directories(polyblend_numeric PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 # The private headers, by stage: never installed.
-target_include_directories(polyblend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# nlohmann-json is header-only and used in src/ only: nothing of it is exported.
-target_link_libraries(polyblend PUBLIC CGAL::CGAL Threads::Threads PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-  $<BUILD_INTERFACE:PkgConfig::CAIRO>)
-# A static library's private dependencies are linked by its users too.
-target_link_libraries(polyblend INTERFACE $<INSTALL_INTERFACE:cairo>)
-target_compile_options(polyblend PRIVATE -Wall -Wextra)
+target_include_directories(polyblend_numeric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Header-only and used in src/ only: nothing of them is exported.
+target_link_libraries(polyblend_numeric PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  $<BUILD_INTERFACE:Boost::headers>)
+target_compile_options(polyblend_numeric PRIVATE -Wall -Wextra)
 if(POLYBLEND_PORTABLE_LANES)
-  target_compile_definitions(polyblend PRIVATE POLYBLEND_PORTABLE_LANES)
+  target_compile_definitions(polyblend_numeric PRIVATE POLYBLEND_PORTABLE_LANES)
 endif()
+
+add_library(polyblend
+  src/hierarchy/largest_turning_distance.cpp
+  src/hierarchy/Compatible_hierarchy_2.cpp
+  src/hierarchy/verify_hierarchy.cpp
+)
+add_library(polyblend::polyblend ALIAS polyblend)
+target_link_libraries(polyblend PUBLIC polyblend_numeric CGAL::CGAL Threads::Threads)
+target_compile_options(polyblend PRIVATE -Wall -Wextra)
+
+add_library(polyblend_pictures
+  src/pictures/svg.cpp
+  src/pictures/png.cpp
+)
+add_library(polyblend::pictures ALIAS polyblend_pictures)
+set_target_properties(polyblend_pictures PROPERTIES EXPORT_NAME pictures)
+target_link_libraries(polyblend_pictures PUBLIC polyblend_numeric PRIVATE PkgConfig::CAIRO)
+target_compile_options(polyblend_pictures PRIVATE -Wall -Wextra)
 
 # The page of `polyblend view` is compiled into the binary (no files to find
 # at run time, and nothing but these can be served).
@@ -98,7 +115,7 @@ add_library(polyblend_cli_support STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
 )
 target_include_directories(polyblend_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-target_link_libraries(polyblend_cli_support PUBLIC polyblend CLI11::CLI11
+target_link_libraries(polyblend_cli_support PUBLIC polyblend polyblend_pictures CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 target_compile_options(polyblend_cli_support PRIVATE -Wall -Wextra)
 
@@ -125,16 +142,24 @@ if(DOXYGEN_FOUND)
     COMMENT "Building the manual with Doxygen" VERBATIM)
 endif()
 
-# Installation: headers, library, CLI and the CMake package
-# (find_package(polyblend CONFIG) gives polyblend::polyblend).
+# Installation: headers, libraries, CLI and the CMake package, one export
+# set per library so that find_package(polyblend CONFIG COMPONENTS numeric)
+# looks for none of CGAL, GMP and Cairo (cmake/polyblendConfig.cmake.in).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS polyblend EXPORT polyblendTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(POLYBLEND_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/polyblend)
+foreach(component numeric exact pictures)
+  if(component STREQUAL "exact")
+    set(target polyblend)
+  else()
+    set(target polyblend_${component})
+  endif()
+  install(TARGETS ${target} EXPORT polyblend_${component}_targets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT polyblend_${component}_targets NAMESPACE polyblend:: DESTINATION ${POLYBLEND_CMAKE_DIR})
+endforeach()
 install(TARGETS polyblend_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/polyblend DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-set(POLYBLEND_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/polyblend)
-install(EXPORT polyblendTargets NAMESPACE polyblend:: DESTINATION ${POLYBLEND_CMAKE_DIR})
 configure_package_config_file(cmake/polyblendConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/polyblendConfig.cmake
   INSTALL_DESTINATION ${POLYBLEND_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/polyblendConfigVersion.cmake

@@ -1,5 +1,6 @@
 // polyblend_bench: the benchmark suite (doc/performance.md). Benchmarks on
 // corpus sets are registered here, at run time, one per set.
+#include <polyblend/handover.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/poly.h>
 

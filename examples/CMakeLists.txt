@@ -5,7 +5,7 @@ set(PICTURES "${CMAKE_CURRENT_BINARY_DIR}")
 
 function(polyblend_example name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE polyblend::polyblend)
+  target_link_libraries(${name} PRIVATE polyblend::polyblend polyblend::pictures)
   add_test(NAME example_${name} COMMAND ${name} ${ARGN})
 endfunction()
 

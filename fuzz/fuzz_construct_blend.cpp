@@ -11,6 +11,7 @@
 // and any crash.
 #include "fuzz_input.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>

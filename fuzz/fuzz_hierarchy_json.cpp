@@ -3,6 +3,7 @@
 // or judged invalid, never crash the verifier.
 #include "fuzz_input.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 

@@ -5,7 +5,7 @@ set(POLYBLEND_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 function(polyblend_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE polyblend::polyblend GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE polyblend::polyblend polyblend::pictures GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE POLYBLEND_TEST_DATA_DIR="${POLYBLEND_TEST_DATA_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -14,6 +14,8 @@ endfunction()
 polyblend_test(test_hierarchy hierarchy/test_hierarchy.cpp)
 polyblend_test(test_local_tests hierarchy/test_local_tests.cpp)
 polyblend_test(test_blender blend/test_blender.cpp)
+# The paper's triangle blend is private: tested from its header.
+target_include_directories(test_blender PRIVATE ${PROJECT_SOURCE_DIR}/src)
 polyblend_test(test_blender_corpus blend/test_blender_corpus.cpp)
 polyblend_test(test_verify hierarchy/test_verify.cpp)
 polyblend_test(test_input io/test_input.cpp)
@@ -32,8 +34,15 @@ if(NOT POLYBLEND_SANITIZE)
   add_test(NAME installed_package_consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  # A consumer that only blends hierarchy files needs no CGAL, GMP or Cairo.
+  add_test(NAME installed_numeric_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer_numeric
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_numeric -DCLI=$<TARGET_FILE:polyblend_cli> -DNM=${CMAKE_NM}
+            -DSHAPE_DIR=${POLYBLEND_TEST_DATA_DIR}/sets/paper-bird-donkey-n200 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_numeric/run.cmake)
 endif()
 polyblend_test(test_check_simple base/test_check_simple.cpp)
+# The exact predicates of the numeric stage are private: tested from their header.
+target_include_directories(test_check_simple PRIVATE ${PROJECT_SOURCE_DIR}/src)
 polyblend_test(test_wkt_svg io/test_wkt_svg.cpp)
 polyblend_test(test_correspondence correspondence/test_correspondence.cpp)
 polyblend_test(test_repair blend/test_repair.cpp)

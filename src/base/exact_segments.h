@@ -1,6 +1,7 @@
 // polyblend internals: exact predicates on double points, for the checks of
-// the numeric stage. Decided with CGAL's filtered exact arithmetic in src/,
-// so that this header, and the blend stage, include no CGAL.
+// the numeric stage. A double filter decides most; the rest are decided
+// exactly in expansion arithmetic or, for extreme magnitudes, in integers,
+// so that the numeric stage needs no CGAL.
 #ifndef POLYBLEND_INTERNAL_EXACT_SEGMENTS_H
 #define POLYBLEND_INTERNAL_EXACT_SEGMENTS_H
 

@@ -2,7 +2,7 @@
 #include <polyblend/base/numbers.h>
 #include <polyblend/base/Invalid_input.h>
 #include "blend/Level_repair.h"
-#include <polyblend/internal/blend_triangle.h>
+#include "blend/blend_triangle.h"
 #include <polyblend/base/shape_measures.h>
 
 #include "Lanes.h"

@@ -1,6 +1,6 @@
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
-#include <polyblend/internal/blend_triangle.h>
+#include "blend/blend_triangle.h"
 #include <polyblend/base/limits.h>
 
 #include <algorithm>

@@ -2,16 +2,17 @@
 #include "session.h"
 #include "shape_files.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Weight_field.h>
 #include <polyblend/base/check_simple.h>
 #include <polyblend/io/blend_spec.h>
-#include <polyblend/io/png.h>
+#include <polyblend/pictures/png.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/io/svg.h>
+#include <polyblend/pictures/svg.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/base/limits.h>

@@ -5,12 +5,13 @@
 #include "session.h"
 #include "shape_files.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/check_simple.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/io/svg.h>
+#include <polyblend/pictures/svg.h>
 #include <polyblend/base/shape_measures.h>
 
 #include <algorithm>

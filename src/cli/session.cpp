@@ -1,5 +1,6 @@
 #include "session.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>

@@ -3,7 +3,7 @@
 #include "web_assets.h"
 
 #include <polyblend/io/poly.h>
-#include <polyblend/io/svg.h>
+#include <polyblend/pictures/svg.h>
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>

@@ -1,9 +1,7 @@
 #include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/base/check_simple.h>
 #include <polyblend/correspondence/resample.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2_algorithms.h>
+#include "base/exact_segments.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,13 +72,14 @@ Polygon_2d resample_by_arc_length(const Polygon_2d& polygon, std::size_t n) {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-// Exactly, for a simple polygon.
+// Exactly, for a simple polygon: the turn at its lexicographically smallest
+// vertex, which a simple polygon never has flat.
 bool is_counterclockwise(const Polygon_2d& polygon) {
-  std::vector<Kernel::Point_2> points;
-  for (const Point_2d& p : polygon) points.emplace_back(p.x, p.y);
-  return CGAL::orientation_2(points.begin(), points.end(), Kernel()) == CGAL::COUNTERCLOCKWISE;
+  const auto lowest = std::min_element(polygon.begin(), polygon.end(), [](const Point_2d& p, const Point_2d& q) {
+    return p.x < q.x || (p.x == q.x && p.y < q.y);
+  });
+  const std::size_t n = polygon.size(), i = static_cast<std::size_t>(lowest - polygon.begin());
+  return internal::orientation(polygon[(i + n - 1) % n], *lowest, polygon[(i + 1) % n]) > 0;
 }
 
 // One input outline, counterclockwise and measured. A clockwise input is

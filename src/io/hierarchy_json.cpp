@@ -5,9 +5,11 @@
 
 #include "parse_json.h"
 
-#include <CGAL/Gmpq.h>
+#include <boost/multiprecision/cpp_int.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <ostream>
@@ -106,13 +108,44 @@ class Reader {
   }
 
   // The double of an exact rational whose parts may have any number of
-  // digits (a file of the exact kernel): computed exactly, not by dividing
-  // two rounded parts, which overflow long before the quotient does.
+  // digits (a file of the exact kernel): the quotient truncated toward zero,
+  // computed exactly, not by dividing two rounded parts, which overflow long
+  // before the quotient does.
   double rational_value(const std::string& text, const std::string& path) const {
-    const CGAL::Gmpq q(text);
-    if (CGAL::abs(q) > CGAL::Gmpq(std::numeric_limits<double>::max()))
+    const std::size_t slash = text.find('/');
+    const bool negative = text[0] == '-';
+    const Integer numerator = decimal(text.substr(negative ? 1 : 0, slash - (negative ? 1 : 0)));
+    const Integer denominator = decimal(text.substr(slash + 1));
+    if (numerator > denominator * largest_double)
       fail(path, "the rational " + internal::quoted(text) + " is beyond the range of doubles");
-    return CGAL::to_double(q);
+    const double magnitude = truncated_quotient(numerator, denominator);
+    return negative ? -magnitude : magnitude;
+  }
+
+  using Integer = boost::multiprecision::cpp_int;
+  inline static const Integer largest_double{std::numeric_limits<double>::max()};
+
+  // Decimal digits (a leading zero would make them octal to cpp_int).
+  static Integer decimal(const std::string& digits) {
+    const std::size_t first = digits.find_first_not_of('0');
+    return first == std::string::npos ? Integer(0) : Integer(digits.substr(first));
+  }
+
+  // n / d rounded toward zero to a double, for 0 <= n / d <= DBL_MAX: the
+  // quotient is taken with 53 significant bits (fewer where the result is
+  // subnormal), and then scaled exactly.
+  static double truncated_quotient(const Integer& n, const Integer& d) {
+    if (n == 0) return 0.0;
+    // 2^(e - 1) <= n / d < 2^(e + 1) for e = the difference of the bit lengths.
+    const long e = static_cast<long>(msb(n)) - static_cast<long>(msb(d));
+    const long shift = std::min(53 - e, 1074L);  // the scale that leaves 53 or 54 integer bits, within the subnormals
+    Integer q = shift >= 0 ? Integer((n << shift) / d) : Integer(n / (d << -shift));
+    long scale = shift;
+    if (msb(q) == 53) {  // 54 bits: drop the last one, truncating (a subnormal quotient never has them)
+      q >>= 1;
+      --scale;
+    }
+    return std::ldexp(q.convert_to<double>(), static_cast<int>(-scale));
   }
 
   static std::string join(const std::string& path, const std::string& name) { return path.empty() ? name : path + "." + name; }
@@ -237,6 +270,15 @@ Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& sour
     r.fail("root", "the root must be the last triangle");
   doc.topology = Hierarchy_topology(n, vertex_count, std::move(events), std::move(triangles));
   return doc;
+}
+
+Numeric_hierarchy numeric_hierarchy_of(const Hierarchy_document& document) {
+  std::vector<Polygon_2d> points;
+  for (const auto& shape : document.points) {
+    points.emplace_back();
+    for (const auto& xy : shape) points.back().push_back({xy[0].value, xy[1].value});
+  }
+  return Numeric_hierarchy(document.topology, std::move(points));
 }
 
 Hierarchy_document read_hierarchy_json(const std::string& path) {

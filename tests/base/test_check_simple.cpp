@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <polyblend/base/check_simple.h>
+#include "base/exact_segments.h"  // private: the predicates under test
 
 #include <gtest/gtest.h>
 
@@ -49,4 +50,35 @@ TEST(Check_simple, AgreesWithCgalOnRandomPolygonsAndTheirDamage) {
 TEST(Check_simple, CorpusShapesAreSimple) {
   for (const std::string& set : corpus_sets())
     for (const std::string& file : set_files(set)) EXPECT_TRUE(check_simple(read_poly(file))) << file;
+}
+
+// The numeric stage's own exact predicates against CGAL's, on points that
+// make them hard: on a few lines (collinear, or off by a rounding), repeated,
+// and at magnitudes from subnormal to near the largest double.
+TEST(Exact_segments, AgreeWithCgalOnDegenerateAndExtremePoints) {
+  CGAL::Random random(29);
+  const double scales[] = {1.0, 0x1p-1060, 1e-300, 0x1p-420, 1e-3, 1e7, 0x1p420, 1e300};
+  auto point = [&](double scale) {
+    const double t = random.get_int(-4, 5) / 4.0, u = random.get_int(-3, 4);
+    const Point_2d on_line{scale * (1 + 3 * t), scale * (2 + 7 * t)};  // on one line, rounded
+    if (random.get_int(0, 3) == 0) return Point_2d{scale * u, scale * random.get_int(-3, 4)};
+    return on_line;
+  };
+  int collinear = 0, meeting = 0;
+  for (int round = 0; round < 40000; ++round) {
+    const double scale = scales[round % 8];
+    const Point_2d a = point(scale), b = point(scale), c = point(scale), d = point(scale);
+    const Epick::Point_2 ka(a.x, a.y), kb(b.x, b.y), kc(c.x, c.y), kd(d.x, d.y);
+    const int reference = static_cast<int>(CGAL::orientation(ka, kb, kc));
+    ASSERT_EQ(internal::orientation(a, b, c), reference) << "round " << round;
+    collinear += reference == 0;
+    const bool meet = CGAL::do_intersect(Epick::Segment_2(ka, kb), Epick::Segment_2(kc, kd));
+    ASSERT_EQ(internal::polygon_edges_meet(a, b, c, d, false, false), meet) << "round " << round;
+    meeting += meet;
+    // Consecutive edges a -> b -> c meet beyond b exactly when they fold back.
+    const bool folds = CGAL::collinear(ka, kb, kc) && !CGAL::collinear_are_strictly_ordered_along_line(ka, kb, kc);
+    ASSERT_EQ(internal::polygon_edges_meet(a, b, b, c, true, false), folds) << "round " << round;
+  }
+  EXPECT_GT(collinear, 4000);
+  EXPECT_GT(meeting, 4000);
 }

@@ -8,7 +8,7 @@
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
-#include <polyblend/internal/blend_triangle.h>
+#include "blend/blend_triangle.h"
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>

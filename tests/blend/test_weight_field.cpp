@@ -5,6 +5,7 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/blend/Weight_field.h>

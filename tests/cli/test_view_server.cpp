@@ -3,6 +3,7 @@
 #include "test_support.h"
 #include "view_server.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Weight_field.h>
 #include <polyblend/base/check_simple.h>

@@ -2,6 +2,7 @@
 // the selection rule against a brute-force reference, random sets and the corpus.
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>

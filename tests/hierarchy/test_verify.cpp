@@ -2,9 +2,11 @@
 // keeps a hierarchy exactly.
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 
+#include <CGAL/Gmpq.h>
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -254,4 +256,32 @@ TEST(Json, ImportedRulesAreLeftToTheVerifier) {
   std::istringstream good(valid_json);
   const Hierarchy_document ok = read_hierarchy_json(good, "h.json");
   EXPECT_TRUE(verify_hierarchy<Epick_hierarchy_traits>(ok.topology, points_of<Epick_hierarchy_traits>(ok)));
+}
+
+// A rational coordinate reads as GMP's quotient truncated toward zero, for
+// parts of any length and quotients from subnormal to the largest double.
+TEST(Json, RationalCoordinatesReadAsTheirTruncatedQuotient) {
+  CGAL::Random random(41);
+  auto digits = [&](int count) {
+    std::string s(1, static_cast<char>('1' + random.get_int(0, 9)));
+    for (int i = 1; i < count; ++i) s += static_cast<char>('0' + random.get_int(0, 10));
+    return s;
+  };
+  for (int round = 0; round < 600; ++round) {
+    const int length = 1 + random.get_int(0, round % 3 == 0 ? 330 : 30);
+    std::string text = (round % 2 ? "-" : "") + std::string(round % 5 == 0 ? "00" : "") + digits(length) + "/" +
+                       digits(1 + random.get_int(0, round % 4 == 0 ? 330 : 30));
+    const CGAL::Gmpq q(text);
+    if (CGAL::abs(q) > CGAL::Gmpq(std::numeric_limits<double>::max())) continue;
+    std::istringstream in(replaced(valid_json, "[1, 1]", "[\"" + text + "\", 1]"));
+    const Hierarchy_document doc = read_hierarchy_json(in, "h.json");
+    ASSERT_EQ(doc.points[0][2][0].value, CGAL::to_double(q)) << text;
+  }
+  // Down among the subnormals, and the largest magnitude that fits.
+  std::ostringstream largest;
+  largest << CGAL::Gmpq(std::numeric_limits<double>::max()).numerator() << "/1";
+  for (const std::string& text : {"1/1" + std::string(320, '0'), "3/7" + std::string(315, '0'), largest.str()}) {
+    std::istringstream in(replaced(valid_json, "[1, 1]", "[\"" + text + "\", 1]"));
+    EXPECT_EQ(read_hierarchy_json(in, "h.json").points[0][2][0].value, CGAL::to_double(CGAL::Gmpq(text))) << text;
+  }
 }

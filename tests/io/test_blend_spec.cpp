@@ -3,6 +3,7 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Weight_field.h>
 #include <polyblend/io/blend_spec.h>

@@ -15,6 +15,7 @@
 // Prints the counts and every violation; exit 1 when there is one.
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/base/check_simple.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>

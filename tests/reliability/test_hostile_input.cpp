@@ -4,6 +4,7 @@
 // and test_cli.cpp.)
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>

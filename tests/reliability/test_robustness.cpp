@@ -6,6 +6,7 @@
 // beyond it, where doubles cannot hold it.
 #include "test_support.h"
 
+#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 

@@ -83,7 +83,7 @@ class Numeric_hierarchy {
   // One shape's triangles in the slots 2p and 2p + 1, each field as
   // {slot 2p, slot 2p + 1}: the relative angle; the base length and the
   // apex coordinates of the frame blend; the excesses of the paper's blend
-  // (internal/blend_triangle.h) and all bits set if the apex is left of the
+  // (src/blend/blend_triangle.h) and all bits set if the apex is left of the
   // base (or on its line), none if right. The frame blend reads the first
   // cache line only. A padding slot after an odd last slot holds zeros.
   struct alignas(64) Slot_pair {

@@ -7,7 +7,6 @@
 #include <polyblend/hierarchy/Compatible_hierarchy_traits_2.h>
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
-#include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/base/Point_2d.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -172,22 +171,6 @@ double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size
 /// all shapes have the same vertex count.
 template <class Traits>
 void validate_shapes(const std::vector<std::vector<typename Traits::Point_2>>& shapes, const Traits& traits);
-
-/// The points of every shape as doubles (`CGAL::to_double`), indexed by vertex id.
-template <class Traits>
-std::vector<Polygon_2d> to_double_points(const Compatible_hierarchy_2<Traits>& hierarchy) {
-  std::vector<Polygon_2d> out(hierarchy.shape_count());
-  for (std::size_t s = 0; s < hierarchy.shape_count(); ++s)
-    for (const auto& p : hierarchy.points(s)) out[s].push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
-  return out;
-}
-
-/// The floating-point copy on which blending runs: the one place where the
-/// exact world hands over to the numeric one.
-template <class Traits>
-Numeric_hierarchy make_numeric_hierarchy(const Compatible_hierarchy_2<Traits>& hierarchy) {
-  return Numeric_hierarchy(hierarchy.topology(), to_double_points(hierarchy));
-}
 
 /// The default traits: exact predicates, rounded refinement points; compiled into the library.
 using Epick_hierarchy_traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>;

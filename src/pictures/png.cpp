@@ -1,6 +1,6 @@
 #include <polyblend/base/Invalid_input.h>
-#include <polyblend/io/png.h>
-#include <polyblend/io/svg.h>
+#include <polyblend/pictures/png.h>
+#include <polyblend/pictures/svg.h>
 
 #include <cairo.h>
 

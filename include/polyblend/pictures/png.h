@@ -1,7 +1,7 @@
 /// \file
 /// PNG pictures through Cairo.
-#ifndef POLYBLEND_IO_PNG_H
-#define POLYBLEND_IO_PNG_H
+#ifndef POLYBLEND_PICTURES_PNG_H
+#define POLYBLEND_PICTURES_PNG_H
 
 #include <polyblend/base/Point_2d.h>
 

@@ -1,6 +1,6 @@
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/io/svg.h>
+#include <polyblend/pictures/svg.h>
 #include <polyblend/io/text_file.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 /// \file
 /// SVG pictures (kernel-free).
-#ifndef POLYBLEND_IO_SVG_H
-#define POLYBLEND_IO_SVG_H
+#ifndef POLYBLEND_PICTURES_SVG_H
+#define POLYBLEND_PICTURES_SVG_H
 
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Point_2d.h>

@@ -1,0 +1,36 @@
+# Installs polyblend into a fresh prefix, writes a hierarchy file with the
+# CLI, builds the numeric-only consumer against the prefix and runs it; then
+# checks that neither the consumer nor the numeric library carries anything
+# of CGAL, GMP, MPFR or Cairo. Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR,
+# CLI, NM, SHAPE_DIR (a folder of corresponding .poly files).
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(GLOB shapes "${SHAPE_DIR}/*.poly")
+list(JOIN shapes ";" shapes)
+set(prefix "${WORK_DIR}/prefix")
+set(exe "${WORK_DIR}/build/numeric_consumer")
+foreach(step
+    "${CMAKE_COMMAND};--install;${BUILD_DIR};--prefix;${prefix}"
+    "${CLI};hierarchy;--kernel;epeck;-o;${WORK_DIR}/h.json;${shapes}"
+    "${CMAKE_COMMAND};-S;${SOURCE_DIR};-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${prefix};-DCMAKE_BUILD_TYPE=Release"
+    "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
+    "${exe};${WORK_DIR}/h.json;${shapes}")
+  execute_process(COMMAND ${step} RESULT_VARIABLE result)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "numeric consumer step failed (${result}): ${step}")
+  endif()
+endforeach()
+
+file(GET_RUNTIME_DEPENDENCIES EXECUTABLES "${exe}" RESOLVED_DEPENDENCIES_VAR libraries)
+foreach(library IN LISTS libraries)
+  if(library MATCHES "gmp|mpfr|cairo|CGAL")
+    message(FATAL_ERROR "the numeric consumer links ${library}")
+  endif()
+endforeach()
+file(GLOB archive "${prefix}/lib*/libpolyblend_numeric.a")
+execute_process(COMMAND "${NM}" -C "${archive}" OUTPUT_VARIABLE symbols RESULT_VARIABLE result)
+if(NOT result EQUAL 0 OR symbols STREQUAL "")
+  message(FATAL_ERROR "cannot list the symbols of ${archive}")
+endif()
+if(symbols MATCHES "CGAL::|__gmp|mpfr_")
+  message(FATAL_ERROR "the numeric library uses CGAL, GMP or MPFR: ${CMAKE_MATCH_0}")
+endif()
