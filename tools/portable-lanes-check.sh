@@ -3,7 +3,7 @@
 # there: the blend and repair tests in their own build folder, and the
 # blends of every small corpus set equal to those of the SSE2 build in
 # MAIN_BUILD to 1e-12 of the diagonal. Then, if the aarch64 cross compiler
-# is installed, the numeric sources (no CGAL) compiled for aarch64, where
+# is installed, every source of the numeric target (no CGAL) compiled for aarch64, where
 # the portable lanes are the only ones. Usage:
 #   tools/portable-lanes-check.sh [MAIN_BUILD [BUILD_DIR]]
 set -euo pipefail
@@ -19,15 +19,16 @@ cmake --build "$build" -j2 --target polyblend_cli test_blender test_blender_corp
 python3 tools/compare_blends.py "$main/polyblend" "$build/polyblend" 1e-12
 
 if command -v aarch64-linux-gnu-g++ >/dev/null; then
-  # Boost is header-only: its headers alone, without the host's others.
-  boost_only=$(mktemp -d)
-  trap 'rm -rf "$boost_only"' EXIT
-  ln -s /usr/include/boost "$boost_only/boost"
-  for source in blend/Blender blend/Numeric_hierarchy blend/Weight_field blend/Level_repair \
-                base/Hierarchy_topology base/shape_measures base/Simplicity_sweep base/check_simple; do
+  # Boost and nlohmann-json are header-only: their headers alone, without
+  # the host's others (CGAL among them, which the numeric target must not need).
+  headers_only=$(mktemp -d)
+  trap 'rm -rf "$headers_only"' EXIT
+  ln -s /usr/include/boost "$headers_only/boost"
+  ln -s /usr/include/nlohmann "$headers_only/nlohmann"
+  for source in src/base/*.cpp src/correspondence/*.cpp src/blend/*.cpp src/io/*.cpp; do
     aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude -Isrc \
-      -isystem "$boost_only" -c "src/$source.cpp" -o /dev/null
+      -isystem "$headers_only" -c "$source" -o /dev/null
   done
-  echo "aarch64: the numeric sources compile"
+  echo "aarch64: the numeric target compiles"
 fi
 echo "portable lanes checks: $(( $(date +%s) - start )) s"

@@ -42,21 +42,16 @@ class Expansion {
     if (q != 0.0) component_[kept++] = q;
     size_ = kept;
   }
-  // Adds x * y, exactly: Dekker's product splits each factor into halves.
+  // Adds x * y, exactly: the fused multiply-add gives the product's rounding
+  // error exactly, whatever the compiler contracts elsewhere.
   void add_product(double x, double y) {
     const double p = x * y;
-    const auto [x_high, x_low] = split(x);
-    const auto [y_high, y_low] = split(y);
-    add(x_low * y_low - (((p - x_high * y_high) - x_low * y_high) - x_high * y_low));
+    add(std::fma(x, y, -p));
     add(p);
   }
   int sign() const { return size_ == 0 ? 0 : (component_[size_ - 1] > 0.0 ? 1 : -1); }
 
  private:
-  static std::pair<double, double> split(double x) {
-    const double c = 134217729.0 * x, high = c - (c - x);  // 2^27 + 1
-    return {high, x - high};
-  }
   double component_[12] = {};
   int size_ = 0;
 };
