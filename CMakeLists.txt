@@ -47,11 +47,16 @@ add_library(polyblend_numeric
   # correspondence: turning functions, resampling
   src/correspondence/Turning_function_2.cpp
   src/correspondence/resample.cpp
-  # blend: the numeric copy, weights, the blend and its repair
+  # blend: the numeric copy, weights, the blend and its repair (the ring, the
+  # pull-back, the level changes and the end of a frame in repair/)
   src/blend/Numeric_hierarchy.cpp
   src/blend/Weight_field.cpp
   src/blend/Blender.cpp
   src/blend/Level_repair.cpp
+  src/blend/repair/Indexed_ring.cpp
+  src/blend/repair/Pull_back.cpp
+  src/blend/repair/Level_changes.cpp
+  src/blend/repair/finish.cpp
   # io: files in and out
   src/io/text_file.cpp
   src/io/poly.cpp

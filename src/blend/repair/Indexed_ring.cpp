@@ -1,0 +1,207 @@
+#include "blend/repair/Indexed_ring.h"
+
+#include "base/exact_segments.h"
+
+#include <algorithm>
+#include <iterator>
+
+namespace polyblend::internal::repair {
+
+namespace bgi = boost::geometry::index;
+
+Indexed_ring::Indexed_ring(std::size_t vertex_count, std::size_t input_vertex_count)
+    : input_vertex_count_(input_vertex_count),
+      next_(vertex_count, none),
+      prev_(vertex_count, none),
+      box_(vertex_count),
+      shadow_box_(vertex_count),
+      guarded_(vertex_count, 0) {}
+
+void Indexed_ring::reset(double* state) {
+  state_ = state;
+  edges_.clear();
+  shadows_.clear();
+  std::fill(guarded_.begin(), guarded_.end(), 0);
+  unguarded_.clear();
+  touched_.clear();
+  std::fill(next_.begin(), next_.end(), none);
+  std::fill(prev_.begin(), prev_.end(), none);
+}
+
+std::vector<Vertex_id> Indexed_ring::vertices() const {
+  Vertex_id first = 0;
+  while (!alive(first)) ++first;
+  std::vector<Vertex_id> ring;
+  for (Vertex_id v = first; ring.empty() || v != first; v = next_[v]) ring.push_back(v);
+  return ring;
+}
+
+void Indexed_ring::start(Vertex_id u, Vertex_id v, Vertex_id w) {
+  link(u, v), link(v, w), link(w, u);
+  for (Vertex_id a : {u, v, w}) index_edge(a);
+  size_ = 3;
+  for (Vertex_id a : {u, v, w})
+    if (inserted(a)) unguarded_.push_back(a);
+}
+
+void Indexed_ring::insert_after(Vertex_id u, Vertex_id v, const Point_2d& p) {
+  const Vertex_id w = next_[u];
+  unindex_edge(u);
+  link(u, v), link(v, w);
+  set(v, p);
+  index_edge(u), index_edge(v);
+  ++size_;
+  refresh_shadows_around(v);
+}
+
+void Indexed_ring::take_over(Vertex_id u, Vertex_id v) {
+  const Vertex_id x = next_[u];
+  unindex_edge(u), unindex_edge(x);
+  link(u, v), link(v, next_[x]);
+  next_[x] = prev_[x] = none;
+  refresh_shadow(x);
+  set(v, at(x));
+  index_edge(u), index_edge(v);
+  ++size_;
+  refresh_shadows_around(v);
+}
+
+void Indexed_ring::unlink(Vertex_id x) {
+  const Vertex_id a = prev_[x], b = next_[x];
+  unindex_edge(a), unindex_edge(x);
+  link(a, b);
+  next_[x] = prev_[x] = none;
+  refresh_shadow(x);
+  index_edge(a);
+  --size_;
+  refresh_shadow(a), refresh_shadow(b);
+  touched_.insert(touched_.end(), {a, b});
+}
+
+void Indexed_ring::move(Vertex_id v, const Point_2d& p) {
+  unindex_edge(prev_[v]);
+  unindex_edge(v);
+  set(v, p);
+  index_edge(prev_[v]);
+  index_edge(v);
+  refresh_shadow(prev_[v]), refresh_shadow(next_[v]);
+}
+
+void Indexed_ring::index_afresh(const std::vector<Vertex_id>& ring) {
+  shadows_.clear();
+  std::fill(guarded_.begin(), guarded_.end(), 0);
+  std::vector<Indexed_edge> ring_edges;
+  ring_edges.reserve(ring.size());
+  for (Vertex_id v : ring) box_[v] = edge_box(v, next_[v]), ring_edges.push_back({box_[v], v});
+  edges_ = Rtree(ring_edges.begin(), ring_edges.end());
+}
+
+Indexed_ring::Box Indexed_ring::edge_box(Vertex_id a, Vertex_id b) const {
+  const Point_2d p = at(a), q = at(b);
+  return Box(Box_point(std::min(p.x, q.x), std::min(p.y, q.y)), Box_point(std::max(p.x, q.x), std::max(p.y, q.y)));
+}
+
+void Indexed_ring::index_edge(Vertex_id a) {
+  box_[a] = edge_box(a, next_[a]);
+  edges_.insert({box_[a], a});
+}
+
+// Whether the segment a -> b, an edge of the ring or about to become one,
+// meets an indexed edge other than those starting at the ids in `skip`
+// (the edges it replaces); `meeting` collects them.
+template <std::size_t K>
+bool Indexed_ring::segment_meets(Vertex_id a, Vertex_id b, const Vertex_id (&skip)[K],
+                                 std::vector<Vertex_id>* meeting) {
+  hits_.clear();
+  edges_.query(bgi::intersects(edge_box(a, b)), std::back_inserter(hits_));
+  bool met = false;
+  const Point_2d p = at(a), q = at(b);
+  for (const Indexed_edge& hit : hits_) {
+    const Vertex_id c = hit.second, d = next_[c];
+    if (std::find(std::begin(skip), std::end(skip), c) != std::end(skip)) continue;
+    if (!polygon_edges_meet(p, q, at(c), at(d), c == b, d == a)) continue;
+    met = true;
+    if (!meeting) return true;
+    meeting->push_back(c);
+  }
+  return met;
+}
+
+bool Indexed_ring::edge_meets(Vertex_id a, std::vector<Vertex_id>* meeting) {
+  const Vertex_id skip[] = {a};
+  return segment_meets(a, next_[a], skip, meeting);
+}
+
+bool Indexed_ring::shadow_meets(Vertex_id x, std::vector<Vertex_id>* meeting) {
+  const Vertex_id replaced[] = {prev_[x], x};
+  return segment_meets(prev_[x], next_[x], replaced, meeting);
+}
+
+bool Indexed_ring::segment_meets_shadow(Vertex_id a, Vertex_id b, Vertex_id replaced,
+                                        std::vector<Vertex_id>* meeting) {
+  shadow_hits_.clear();
+  shadows_.query(bgi::intersects(edge_box(a, b)), std::back_inserter(shadow_hits_));
+  bool met = false;
+  for (const Indexed_edge& hit : shadow_hits_) {
+    const Vertex_id x = hit.second, c = prev_[x], d = next_[x];
+    if (x == a || x == b || x == replaced) continue;
+    if (!polygon_edges_meet(at(a), at(b), at(c), at(d), b == c, d == a)) continue;
+    met = true;
+    if (!meeting) return true;
+    meeting->push_back(x);
+  }
+  return met;
+}
+
+// Re-indexes the guarded shadow of v after v's neighbours moved or
+// changed; a dropped vertex's shadow goes.
+void Indexed_ring::refresh_shadow(Vertex_id v) {
+  if (!guarded_[v]) return;
+  shadows_.remove(Indexed_edge{shadow_box_[v], v});
+  guarded_[v] = alive(v);
+  if (!guarded_[v]) return;
+  shadow_box_[v] = edge_box(prev_[v], next_[v]);
+  shadows_.insert({shadow_box_[v], v});
+}
+
+void Indexed_ring::refresh_shadows_around(Vertex_id v) {
+  refresh_shadow(prev_[v]), refresh_shadow(v), refresh_shadow(next_[v]);
+  touched_.insert(touched_.end(), {prev_[v], v, next_[v]});
+}
+
+// Guards the shadow of v if it is clear, unguards it if not.
+void Indexed_ring::guard_if_clear(Vertex_id v) {
+  if (!inserted(v) || !alive(v)) return;
+  const bool clear = size_ > 3 && !shadow_meets(v);
+  if (clear == static_cast<bool>(guarded_[v])) return;
+  if (clear) {
+    guarded_[v] = 1;
+    shadow_box_[v] = edge_box(prev_[v], next_[v]);
+    shadows_.insert({shadow_box_[v], v});
+    unguarded_.erase(std::find(unguarded_.begin(), unguarded_.end(), v));
+  } else {
+    shadows_.remove(Indexed_edge{shadow_box_[v], v});
+    guarded_[v] = 0;
+    unguarded_.push_back(v);
+  }
+}
+
+void Indexed_ring::guard_clear_shadows() {
+  for (Vertex_id v : touched_)
+    if (!guarded_[v] && inserted(v) && alive(v) &&
+        std::find(unguarded_.begin(), unguarded_.end(), v) == unguarded_.end())
+      unguarded_.push_back(v);
+  for (Vertex_id v : touched_)
+    if (guarded_[v]) guard_if_clear(v);
+  touched_.clear();
+  guard_waiting();
+}
+
+void Indexed_ring::guard_waiting() {
+  unguarded_.erase(std::remove_if(unguarded_.begin(), unguarded_.end(), [&](Vertex_id v) { return !alive(v); }),
+                   unguarded_.end());
+  const std::vector<Vertex_id> waiting = unguarded_;
+  for (Vertex_id v : waiting) guard_if_clear(v);
+}
+
+}  // namespace polyblend::internal::repair
