@@ -8,6 +8,7 @@
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/check_simple.h>
 #include <polyblend/base/shape_measures.h>
+#include "blend/repair/Indexed_ring.h"  // private: the ring under test
 
 #include <gtest/gtest.h>
 
@@ -293,3 +294,26 @@ TEST(Repair, EveryLevelIsSimpleWithRepair) {
 }
 
 }  // namespace
+
+// The repair's ring counts its vertices through every change, a detail
+// vertex taking over a deferred one's place included.
+TEST(Repair, IndexedRingCountsItsVerticesThroughEveryChange) {
+  using polyblend::internal::repair::Indexed_ring;
+  // Ids 0-3 input, 4-5 inserted; a square with 4 and 5 on its edges.
+  std::vector<double> state{0, 0, 4, 0, 4, 4, 0, 4, 2, 0, 4, 2};
+  Indexed_ring ring(6, 4);
+  ring.reset(state.data());
+  ring.start(0, 1, 2);
+  ring.insert_after(2, 3, {0, 4});
+  ring.insert_after(0, 4, {2, 0});
+  EXPECT_EQ(ring.size(), 5u);
+  ring.take_over(0, 5);  // 5 replaces 4, at its place
+  EXPECT_EQ(ring.size(), 5u);
+  EXPECT_EQ(ring.vertices(), (std::vector<Vertex_id>{0, 5, 1, 2, 3}));
+  EXPECT_EQ(ring.at(5), (Point_2d{2, 0}));
+  EXPECT_FALSE(ring.alive(4));
+  ring.unlink(5);
+  EXPECT_EQ(ring.size(), 4u);
+  EXPECT_EQ(ring.vertices(), (std::vector<Vertex_id>{0, 1, 2, 3}));
+  EXPECT_FALSE(ring.edge_meets(0));
+}

@@ -62,7 +62,6 @@ void Indexed_ring::take_over(Vertex_id u, Vertex_id v) {
   refresh_shadow(x);
   set(v, at(x));
   index_edge(u), index_edge(v);
-  ++size_;
   refresh_shadows_around(v);
 }
 

@@ -55,7 +55,7 @@ class Indexed_ring {
   bool guarded(Vertex_id v) const { return guarded_[v] != 0; }
   Vertex_id next(Vertex_id v) const { return next_[v]; }
   Vertex_id prev(Vertex_id v) const { return prev_[v]; }
-  /// The number of vertices of the ring as its changes count them.
+  /// The number of vertices of the ring.
   std::size_t size() const { return size_; }
   /// The ids of the ring in order, from its smallest.
   std::vector<Vertex_id> vertices() const;
