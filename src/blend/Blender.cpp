@@ -1,7 +1,7 @@
 #include <polyblend/blend/Blender.h>
+#include "blend/Blender_engine.h"
 #include <polyblend/base/numbers.h>
 #include <polyblend/base/Invalid_input.h>
-#include "blend/Level_repair.h"
 #include "blend/blend_triangle.h"
 #include <polyblend/base/shape_measures.h>
 
@@ -145,10 +145,13 @@ Triangle_weights Triangle_weights::uniform(const Numeric_hierarchy& h, const std
   return out;
 }
 
-Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& options)
-    : hierarchy_(&hierarchy),
+namespace internal {
+
+Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender_options& options)
+    : hierarchy_(hierarchy),
+      layout_(layout_of(hierarchy_)),
       options_(options),
-      repair_(options.repair ? std::make_unique<internal::Level_repair>(hierarchy) : nullptr),
+      repair_(options.repair ? std::make_unique<Level_repair>(hierarchy_) : nullptr),
       shape_weights_((hierarchy.triangle_count() + 1) / 2 * 2 * hierarchy.shape_count()),
       scaling_weights_(hierarchy.triangle_count()),
       direction_((hierarchy.triangle_count() + 1) / 2 * 2 + 1),
@@ -165,37 +168,34 @@ Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& opti
   if (options.placement != Placement::paper || options.repair) {
     const Numeric_hierarchy& h = hierarchy;
     vertex_slot_.assign(h.topology().vertex_count(), 0);
-    for (std::size_t k = 0; k < h.triangle_count(); ++k) vertex_slot_[h.detail_[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < h.triangle_count(); ++k) vertex_slot_[layout_.detail[k]] = static_cast<std::uint32_t>(k);
     shape_share_.resize(h.shape_count());
     linear_.resize(h.topology().vertex_count());
   }
 }
 
-Blender::Blender(Blender&&) noexcept = default;
-Blender& Blender::operator=(Blender&&) noexcept = default;
-Blender::~Blender() = default;
 
 // Levels are contiguous runs of slots, so the averaging of each level can be
 // decided per use: a base vertex used m times in its level collects its
 // placements in its partial sum, and its position, which the other triangles
 // of the level still read, changes only at its last use.
-void Blender::plan_steps() {
-  const Numeric_hierarchy& h = *hierarchy_;
+void Blender_engine::plan_steps() {
+  const Numeric_hierarchy& h = hierarchy_;
   const std::size_t count = h.triangle_count(), vertices = h.topology().vertex_count();
   const auto at = [](std::size_t point) { return static_cast<std::uint32_t>(2 * point); };
   const std::uint32_t x_axis = static_cast<std::uint32_t>(direction_.size() - 1);
   // A padding slot pairs an odd last slot: it is blended and turned, never placed.
   steps_.assign(direction_.size() - 1, {0, 0, 0, x_axis, {}});
   for (std::size_t k = 0; k < count; ++k)
-    steps_[k] = {at(h.base_start_[k]), at(h.base_end_[k]), at(h.detail_[k]),
-                 k == 0 ? x_axis : static_cast<std::uint32_t>(h.parent_slot_[k]), {}};
+    steps_[k] = {at(layout_.base_start[k]), at(layout_.base_end[k]), at(layout_.detail[k]),
+                 k == 0 ? x_axis : static_cast<std::uint32_t>(layout_.parent_slot[k]), {}};
   std::vector<unsigned> uses(vertices, 0), seen(vertices, 0);
   for (int level = h.level_count() - 1; level >= 1; --level) {
-    const std::size_t first = h.level_first_slot_[level], last = h.level_first_slot_[level - 1];
-    for (std::size_t k = first; k < last; ++k) ++uses[h.base_start_[k]], ++uses[h.base_end_[k]];
+    const std::size_t first = layout_.level_first_slot[level], last = layout_.level_first_slot[level - 1];
+    for (std::size_t k = first; k < last; ++k) ++uses[layout_.base_start[k]], ++uses[layout_.base_end[k]];
     for (std::size_t k = first; k < last; ++k)
       for (int j = 0; j < 2; ++j) {
-        const Vertex_id v = j == 0 ? h.base_start_[k] : h.base_end_[k];
+        const Vertex_id v = j == 0 ? layout_.base_start[k] : layout_.base_end[k];
         const bool is_first = seen[v]++ == 0, is_last = seen[v] == uses[v];
         const std::uint32_t scale = is_last ? uses[v] : 0;
         steps_[k].base[j] = {at(is_first ? v : vertices + v), at(is_last ? v : vertices + v), 4 * scale};
@@ -205,7 +205,7 @@ void Blender::plan_steps() {
         }
       }
     for (std::size_t k = first; k < last; ++k)
-      for (Vertex_id v : {h.base_start_[k], h.base_end_[k]}) uses[v] = seen[v] = 0;
+      for (Vertex_id v : {layout_.base_start[k], layout_.base_end[k]}) uses[v] = seen[v] = 0;
   }
 }
 
@@ -217,9 +217,9 @@ void Blender::plan_steps() {
 // before, so every point sees the same reads and writes as in slot order
 // and the results do not change, but independent placements follow each
 // other and their waits overlap.
-void Blender::plan_placement_order() {
+void Blender_engine::plan_placement_order() {
   static_assert(block % 2 == 0 && block <= 256, "blocks hold whole pairs, their slots fit a byte");
-  const std::size_t count = hierarchy_->triangle_count();
+  const std::size_t count = hierarchy_.triangle_count();
   place_order_.resize(count);
   // Per point of state_: the depth of its last writer and of its deepest
   // reader in the current block, -1 for none.
@@ -253,8 +253,8 @@ void Blender::plan_placement_order() {
   }
 }
 
-Blender::Frame_weights Blender::load(const std::vector<double>& weights, bool scaling) {
-  const std::size_t n = hierarchy_->shape_count();
+Blender_engine::Frame_weights Blender_engine::load(const std::vector<double>& weights, bool scaling) {
+  const std::size_t n = hierarchy_.shape_count();
   const double sum = checked_weight_sum(weights, n);
   for (std::size_t s = 0; s < n; ++s) shape_weights_[2 * s] = shape_weights_[2 * s + 1] = blend_share(weights[s], sum);
   scaling_weights_[0] = 1.0;
@@ -262,8 +262,8 @@ Blender::Frame_weights Blender::load(const std::vector<double>& weights, bool sc
           scaling ? scaling_weights_.data() : nullptr, 0};
 }
 
-Blender::Frame_weights Blender::load(const Triangle_weights& weights) {
-  const Numeric_hierarchy& h = *hierarchy_;
+Blender_engine::Frame_weights Blender_engine::load(const Triangle_weights& weights) {
+  const Numeric_hierarchy& h = hierarchy_;
   const std::size_t n = h.shape_count(), count = h.triangle_count();
   if (weights.shape.size() != count * n)
     throw Invalid_input(npos, npos,
@@ -292,7 +292,7 @@ Blender::Frame_weights Blender::load(const Triangle_weights& weights) {
 // vertices) plus the blended relative angle, wrapped to keep the angle small,
 // and so its sine and cosine accurate, down long chains.
 template <class Count>
-void Blender::blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
+void Blender_engine::blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
   if (options_.triangle_blend == Triangle_blend::paper)
     blend_pairs<Triangle_blend::paper>(f, n, first, size);
   else
@@ -300,11 +300,11 @@ void Blender::blend_block(const Frame_weights& f, Count n, std::size_t first, st
 }
 
 template <Triangle_blend kind, class Count>
-void Blender::blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
-  const Numeric_hierarchy::Slot_pair* pairs = hierarchy_->pairs_.data();
+void Blender_engine::blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size) {
+  const internal::Slot_pair* pairs = layout_.pairs.data();
   for (std::size_t i = 0; i < size; i += 2) {
     const std::size_t k = first + i, p = k / 2;
-    const Numeric_hierarchy::Slot_pair* data = pairs + p * n;
+    const internal::Slot_pair* data = pairs + p * n;
     const double* w = f.shape + 2 * p * f.pair_stride;
     const Lanes ref_angle = f.heaviest != npos
                                 ? Lanes::load(data[f.heaviest].angle)
@@ -314,7 +314,7 @@ void Blender::blend_pairs(const Frame_weights& f, Count n, std::size_t first, st
       constexpr bool wrapped = decltype(wrap)::value;
       if constexpr (kind == Triangle_blend::paper) {
         const auto sample = [&](std::size_t s) {
-          const Numeric_hierarchy::Slot_pair& d = data[s];
+          const internal::Slot_pair& d = data[s];
           return internal::Shape_sample<Lanes, internal::Lane_mask>{
               Lanes::load(w + 2 * s),   internal::Lane_mask::load(d.left), Lanes::load(d.at_apex),
               Lanes::load(d.at_start), Lanes::load(d.at_end),              Lanes::load(d.angle)};
@@ -322,14 +322,14 @@ void Blender::blend_pairs(const Frame_weights& f, Count n, std::size_t first, st
         return internal::blend_samples<wrapped>(n, sample, ref_angle);
       } else {
         const auto sample = [&](std::size_t s) {
-          const Numeric_hierarchy::Slot_pair& d = data[s];
+          const internal::Slot_pair& d = data[s];
           return internal::Frame_sample<Lanes>{Lanes::load(w + 2 * s), Lanes::load(d.base), Lanes::load(d.apex_x),
                                                Lanes::load(d.apex_y), Lanes::load(d.angle)};
         };
         return internal::blend_frame_samples<wrapped>(n, sample, ref_angle);
       }
     };
-    const internal::Blended<Lanes> b = hierarchy_->close_angles_[p] ? blend(std::false_type())
+    const internal::Blended<Lanes> b = layout_.close_angles[p] ? blend(std::false_type())
                                                                      : blend(std::true_type());
     b.shape.base.store(&base_[i]);
     b.shape.apex.x.store(&apex_x_[i]);
@@ -340,7 +340,7 @@ void Blender::blend_pairs(const Frame_weights& f, Count n, std::size_t first, st
 }
 
 // Turns the blended triangles of the block to their directions.
-void Blender::turn_block(std::size_t first, std::size_t size) {
+void Blender_engine::turn_block(std::size_t first, std::size_t size) {
   // Local copies: the stores could otherwise alias the members.
   const double* const direction = direction_.data() + first;
   const double *const base = base_.data(), *const apex_x = apex_x_.data(), *const apex_y = apex_y_.data();
@@ -355,10 +355,10 @@ void Blender::turn_block(std::size_t first, std::size_t size) {
 
 // The root, slot 0 of the first block: at the weighted mean of the shapes'
 // root base midpoints, scale 1.
-void Blender::place_root(const Frame_weights& f, Blend_trace* trace) {
-  const Numeric_hierarchy& h = *hierarchy_;
+void Blender_engine::place_root(const Frame_weights& f, Blend_trace* trace) {
+  const Numeric_hierarchy& h = hierarchy_;
   Lanes mid = 0.0;
-  for (std::size_t s = 0; s < h.shape_count(); ++s) mid += f.shape[2 * s] * Lanes::load(h.root_midpoint_[s]);
+  for (std::size_t s = 0; s < h.shape_count(); ++s) mid += f.shape[2 * s] * Lanes::load(layout_.root_midpoint[s]);
   const Lanes half = Lanes::load(half_base_[0]);
   const Step& step = steps_[0];
   const Lanes start = mid - half, end = mid + half, apex = mid + Lanes::load(apex_[0]);
@@ -366,7 +366,7 @@ void Blender::place_root(const Frame_weights& f, Blend_trace* trace) {
   end.store(&state_[step.end]);
   apex.store(&state_[step.detail]);
   if (trace)
-    trace->triangles.push_back({h.order_[0], h.level_count(), {{start.point(), end.point()}},
+    trace->triangles.push_back({layout_.order[0], h.level_count(), {{start.point(), end.point()}},
                                 {{start.point(), end.point()}}, apex.point(), base_[0], 1.0});
 }
 
@@ -376,7 +376,7 @@ void Blender::place_root(const Frame_weights& f, Blend_trace* trace) {
 // level are never its base vertices (removals of one level are not
 // adjacent), so they are written at once.
 template <bool traced, bool scaled, bool in_slot_order>
-void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
+void Blender_engine::place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
                           Blend_trace* trace) {
   // Local copies: the stores could otherwise alias the members.
   double* const state = state_.data();
@@ -389,7 +389,7 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
   // The order lists the whole block: a level at which the reconstruction
   // stops can end within it.
   const std::size_t from = in_slot_order ? lo : 0;
-  const std::size_t to = in_slot_order ? hi : std::min(block, hierarchy_->triangle_count() - first);
+  const std::size_t to = in_slot_order ? hi : std::min(block, hierarchy_.triangle_count() - first);
   for (std::size_t j = from; j < to; ++j) {
     const std::size_t i = in_slot_order ? j : order[j];
     if (i < lo || i >= hi) continue;
@@ -415,8 +415,8 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
     update(step.base[1], Lanes::load(state + step.base[1].from) + half);
     (mid + apex).store(state + step.detail);
     if constexpr (traced) {
-      const Numeric_hierarchy& h = *hierarchy_;
-      const std::size_t t = h.order_[first + i];
+      const Numeric_hierarchy& h = hierarchy_;
+      const std::size_t t = layout_.order[first + i];
       trace->triangles.push_back({t, h.topology().triangles()[t].level, {{e0.point(), e1.point()}},
                                   {{(mid - half).point(), (mid + half).point()}}, (mid + apex).point(), base[i],
                                   alpha});
@@ -425,7 +425,7 @@ void Blender::place_block(const Frame_weights& f, std::size_t first, std::size_t
 }
 
 template <bool traced, bool in_slot_order>
-void Blender::place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
+void Blender_engine::place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
                           Blend_trace* trace) {
   if (f.scaling)
     place_block<traced, true, in_slot_order>(f, first, lo, hi, trace);
@@ -435,7 +435,7 @@ void Blender::place_slots(const Frame_weights& f, std::size_t first, std::size_t
 
 // Slots [0, end) in blocks: blend and direct a block, turn it, place it.
 template <bool traced, class Count>
-void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
+void Blender_engine::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
   for (std::size_t first = 0; first < end; first += block) {
     const std::size_t size = std::min(block, end - first);
     blend_block(f, n, first, size);
@@ -448,8 +448,8 @@ void Blender::reconstruct_slots(const Frame_weights& f, Count n, std::size_t end
 // As reconstruct_slots, a level at a time in slot order, with the repair
 // after each level.
 template <bool traced, class Count>
-void Blender::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
-  const Numeric_hierarchy& h = *hierarchy_;
+void Blender_engine::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace) {
+  const Numeric_hierarchy& h = hierarchy_;
   const auto& triangles = h.topology().triangles();
   for (std::size_t first = 0; first < end; first += block) {
     const std::size_t size = std::min(block, end - first);
@@ -462,10 +462,10 @@ void Blender::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::s
       lo = 1;
     }
     while (lo < size) {
-      const int level = triangles[h.order_[first + lo]].level;
-      const std::size_t level_end = h.level_first_slot_[level - 1];
+      const int level = triangles[layout_.order[first + lo]].level;
+      const std::size_t level_end = layout_.level_first_slot[level - 1];
       const std::size_t hi = std::min(size, level_end - first);
-      if (first + lo == h.level_first_slot_[level]) repair_->begin_level(level, state_.data());
+      if (first + lo == layout_.level_first_slot[level]) repair_->begin_level(level, state_.data());
       place_slots<traced, true>(f, first, lo, hi, trace);
       if (first + hi == level_end) repair_->end_level(level, state_.data(), report_);
       lo = hi;
@@ -475,24 +475,24 @@ void Blender::reconstruct_repaired_slots(const Frame_weights& f, Count n, std::s
 }
 
 template <bool traced>
-void Blender::reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace) {
+void Blender_engine::reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   if constexpr (traced) trace->triangles.clear();
   // The root is placed even when the reconstruction stops at its level.
-  const std::size_t end = std::max<std::size_t>(hierarchy_->level_first_slot_[stop_level], 1);
-  with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, end, trace); });
+  const std::size_t end = std::max<std::size_t>(layout_.level_first_slot[stop_level], 1);
+  with_shape_count(hierarchy_.shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, end, trace); });
 }
 
 template <bool traced>
-void Blender::reconstruct_repaired(const Frame_weights& f, int stop_level, Blend_trace* trace) {
+void Blender_engine::reconstruct_repaired(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   if constexpr (traced) trace->triangles.clear();
-  const std::size_t end = std::max<std::size_t>(hierarchy_->level_first_slot_[stop_level], 1);
-  with_shape_count(hierarchy_->shape_count(), [&](auto n) { reconstruct_repaired_slots<traced>(f, n, end, trace); });
+  const std::size_t end = std::max<std::size_t>(layout_.level_first_slot[stop_level], 1);
+  with_shape_count(hierarchy_.shape_count(), [&](auto n) { reconstruct_repaired_slots<traced>(f, n, end, trace); });
 }
 
 // The plain reconstruction, and with repair on, when it leaves the polygon
 // of `stop_level` not simple, the repaired one; each put in place.
 template <bool traced>
-void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) {
+void Blender_engine::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   report_ = {};
   reconstruct<traced>(f, stop_level, trace);
   if (repair_) unrepaired_.assign(state_.begin(), state_.end());
@@ -516,7 +516,7 @@ void Blender::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) 
   report_.placed = false;
 }
 
-void Blender::place_polygon(const Frame_weights& f, int stop_level) {
+void Blender_engine::place_polygon(const Frame_weights& f, int stop_level) {
   if (options_.placement == Placement::paper) return;
   with_level_ids(stop_level, [&](const auto& ids) { place_rigidly(f, ids); });
 }
@@ -524,16 +524,16 @@ void Blender::place_polygon(const Frame_weights& f, int stop_level) {
 // Calls `use` with the vertex ids of the polygon of `stop_level`: the input
 // vertices in order for the output, else the level's polygon.
 template <class Use>
-void Blender::with_level_ids(int stop_level, const Use& use) const {
+void Blender_engine::with_level_ids(int stop_level, const Use& use) const {
   if (stop_level == 0) {
     struct Input_ids {
       std::size_t count;
       Vertex_id operator[](std::size_t i) const { return static_cast<Vertex_id>(i); }
       std::size_t size() const { return count; }
     };
-    use(Input_ids{hierarchy_->input_vertex_count()});
+    use(Input_ids{hierarchy_.input_vertex_count()});
   } else {
-    use(hierarchy_->topology().polygon_at_level(stop_level));
+    use(hierarchy_.topology().polygon_at_level(stop_level));
   }
 }
 
@@ -542,8 +542,8 @@ void Blender::with_level_ids(int stop_level, const Use& use) const {
 // of the triangle that placed it, so that per-triangle weights are placed
 // alike.
 template <class Ids>
-void Blender::blend_linearly(const Frame_weights& f, const Ids& ids) {
-  const Numeric_hierarchy& h = *hierarchy_;
+void Blender_engine::blend_linearly(const Frame_weights& f, const Ids& ids) {
+  const Numeric_hierarchy& h = hierarchy_;
   const std::size_t n = h.shape_count();
   std::fill(shape_share_.begin(), shape_share_.end(), 0.0);
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -564,7 +564,7 @@ void Blender::blend_linearly(const Frame_weights& f, const Ids& ids) {
 // Puts the vertices `ids` in place by a rigid motion, its centroid at that of
 // their linear blend.
 template <class Ids>
-void Blender::place_rigidly(const Frame_weights& f, const Ids& ids) {
+void Blender_engine::place_rigidly(const Frame_weights& f, const Ids& ids) {
   const std::size_t count = ids.size();
   blend_linearly(f, ids);
   const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
@@ -591,8 +591,8 @@ void Blender::place_rigidly(const Frame_weights& f, const Ids& ids) {
 // weights 1 - t and t turns A by t phi, where the fit to the linear blend
 // turns it by the angle of (1 - t) + t e^(i phi).
 template <class Ids>
-double Blender::mean_rotation_to_inputs(const Ids& ids) const {
-  const Numeric_hierarchy& h = *hierarchy_;
+double Blender_engine::mean_rotation_to_inputs(const Ids& ids) const {
+  const Numeric_hierarchy& h = hierarchy_;
   const std::size_t n = h.shape_count(), count = ids.size();
   const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
   const std::size_t heaviest = internal::heaviest_shape(n, shape_share_.data());
@@ -609,50 +609,73 @@ double Blender::mean_rotation_to_inputs(const Ids& ids) const {
   return reference + turn / total;
 }
 
-bool Blender::level_is_simple(int level) {
+bool Blender_engine::level_is_simple(int level) {
   level_points_.clear();
   const auto point = [&](std::size_t v) { return Point_2d{state_[2 * v], state_[2 * v + 1]}; };
   if (level == 0)
-    for (std::size_t v = 0; v < hierarchy_->input_vertex_count(); ++v) level_points_.push_back(point(v));
+    for (std::size_t v = 0; v < hierarchy_.input_vertex_count(); ++v) level_points_.push_back(point(v));
   else
-    for (Vertex_id v : hierarchy_->topology().polygon_at_level(level)) level_points_.push_back(point(v));
+    for (Vertex_id v : hierarchy_.topology().polygon_at_level(level)) level_points_.push_back(point(v));
   for (const Point_2d& p : level_points_)
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
   return sweep_.is_simple(level_points_.data(), level_points_.size());
 }
 
-const Polygon_2d& Blender::output() {
+const Polygon_2d& Blender_engine::output() {
   for (std::size_t i = 0; i < output_.size(); ++i) output_[i] = {state_[2 * i], state_[2 * i + 1]};
   return output_;
 }
 
-const Polygon_2d& Blender::blend(const std::vector<double>& weights, bool scaling) {
+const Polygon_2d& Blender_engine::blend(const std::vector<double>& weights, bool scaling) {
   frame<false>(load(weights, scaling), 0, nullptr);
   return output();
 }
 
-const Polygon_2d& Blender::blend(const Triangle_weights& weights) {
+const Polygon_2d& Blender_engine::blend(const Triangle_weights& weights) {
   frame<false>(load(weights), 0, nullptr);
   return output();
 }
 
-const Polygon_2d& Blender::blend(const Triangle_weights& weights, Blend_trace& trace) {
-  trace.triangles.reserve(hierarchy_->triangle_count());
+const Polygon_2d& Blender_engine::blend(const Triangle_weights& weights, Blend_trace& trace) {
+  trace.triangles.reserve(hierarchy_.triangle_count());
   frame<true>(load(weights), 0, &trace);
   return output();
 }
 
-Level_polygon Blender::blend_level(const Triangle_weights& weights, int level) {
-  const int top = hierarchy_->level_count();
+Level_polygon Blender_engine::blend_level(const Triangle_weights& weights, int level) {
+  const int top = hierarchy_.level_count();
   if (level < 0 || level > top)
     throw Invalid_input(npos, npos, "level " + std::to_string(level) + " is not in [0, " + std::to_string(top) + "]");
   frame<false>(load(weights), level, nullptr);
   Level_polygon out;
   out.level = level;
-  out.ids = hierarchy_->topology().polygon_at_level(level);
+  out.ids = hierarchy_.topology().polygon_at_level(level);
   out.points.reserve(out.ids.size());
   for (Vertex_id v : out.ids) out.points.push_back({state_[2 * v], state_[2 * v + 1]});
   return out;
+}
+
+}  // namespace internal
+
+Blender::Blender(const Numeric_hierarchy& hierarchy, const Blender_options& options)
+    : engine_(std::make_unique<internal::Blender_engine>(hierarchy, options)) {}
+Blender::Blender(Blender&&) noexcept = default;
+Blender& Blender::operator=(Blender&&) noexcept = default;
+Blender::~Blender() = default;
+
+const Numeric_hierarchy& Blender::hierarchy() const noexcept { return engine_->hierarchy(); }
+const Blender_options& Blender::options() const noexcept { return engine_->options(); }
+const Repair_report& Blender::repair_report() const noexcept { return engine_->repair_report(); }
+
+const Polygon_2d& Blender::blend(const std::vector<double>& weights, bool scaling) {
+  return engine_->blend(weights, scaling);
+}
+const Polygon_2d& Blender::blend(const Triangle_weights& weights) { return engine_->blend(weights); }
+const Polygon_2d& Blender::blend(const Triangle_weights& weights, Blend_trace& trace) {
+  return engine_->blend(weights, trace);
+}
+Level_polygon Blender::blend_level(const Triangle_weights& weights, int level) {
+  return engine_->blend_level(weights, level);
 }
 
 Polygon_2d blend(const Numeric_hierarchy& h, const std::vector<double>& weights, bool scaling,

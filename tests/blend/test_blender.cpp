@@ -382,6 +382,30 @@ TEST(Blender, UnitWeightsReproduceEachShape) {
   }
 }
 
+// A Blender keeps its own copy of the hierarchy, which shares the data: one
+// set up from a temporary, and Blenders kept with their hierarchies in a
+// vector that grows (and moves them), blend as one from a lasting hierarchy.
+TEST(Blender, OwnsWhatItBlends) {
+  const std::vector<Polygon_2d> shapes = {star(40), ellipse(40)};
+  const Numeric_hierarchy h = alternating_hierarchy(shapes, true);
+  const std::vector<double> weights{0.3, 0.7};
+  const Polygon_2d expected = Blender(h).blend(weights);
+  Blender from_temporary(alternating_hierarchy(shapes, true));
+  EXPECT_EQ(from_temporary.blend(weights), expected);
+  struct Kept {
+    Numeric_hierarchy hierarchy;
+    Blender blender;
+  };
+  std::vector<Kept> kept;
+  for (int i = 0; i < 17; ++i) kept.push_back({h, Blender(h)});
+  for (Kept& k : kept) {
+    EXPECT_EQ(k.blender.blend(weights), expected);
+    EXPECT_EQ(k.blender.hierarchy().triangle_count(), h.triangle_count());
+  }
+  Blender moved = std::move(kept.front().blender);
+  EXPECT_EQ(moved.blend(weights), expected);
+}
+
 TEST(Blender, EveryLevelOfAUnitWeightBlendIsThatShapesLevel) {
   const Numeric_hierarchy h = alternating_hierarchy({star(40), ellipse(40)});
   Blender blender(h);

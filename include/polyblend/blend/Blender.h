@@ -11,19 +11,17 @@
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/base/Point_2d.h>
-#include <polyblend/internal/Simplicity_sweep.h>
 #include <polyblend/base/shape_measures.h>
 
 #include <array>
 #include <cstddef>
-#include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace polyblend {
 
 namespace internal {
-class Level_repair;
+class Blender_engine;
 }
 
 /// The weights of one frame, per triangle of the hierarchy (topology
@@ -143,7 +141,8 @@ struct Repair_report {
   bool placed = true;
 };
 
-/// Blends the shapes of a Numeric_hierarchy, which must outlive the Blender.
+/// Blends the shapes of a Numeric_hierarchy, of which it keeps a copy (which
+/// shares the hierarchy's data).
 ///
 /// Every triangle is blended from its shapes in the frame of its base
 /// (Triangle_blend), its relative angle averaged around the heaviest
@@ -159,20 +158,19 @@ class Blender {
  public:
   /// Sets up the buffers and the per-level bookkeeping for `hierarchy`.
   explicit Blender(const Numeric_hierarchy& hierarchy, const Blender_options& options = {});
-  /// A Blender keeps a reference: a temporary hierarchy would dangle.
-  explicit Blender(const Numeric_hierarchy&& hierarchy, const Blender_options& options = {}) = delete;
-  /// Moves the buffers; the hierarchy stays referenced.
+  /// Takes the other's buffers and hierarchy; the other may then only be
+  /// assigned to or destroyed.
   Blender(Blender&&) noexcept;
-  /// Moves the buffers; the hierarchy stays referenced.
+  /// Takes the other's buffers and hierarchy, as the move constructor.
   Blender& operator=(Blender&&) noexcept;
   ~Blender();
 
-  /// The hierarchy this Blender blends.
-  const Numeric_hierarchy& hierarchy() const noexcept { return *hierarchy_; }
+  /// The hierarchy this Blender blends (its own copy).
+  const Numeric_hierarchy& hierarchy() const noexcept;
   /// The settings this Blender was made with.
-  const Blender_options& options() const noexcept { return options_; }
+  const Blender_options& options() const noexcept;
   /// What the repair did in the last frame (all zero without repair).
-  const Repair_report& repair_report() const noexcept { return report_; }
+  const Repair_report& repair_report() const noexcept;
 
   /// One frame with the same weights for every triangle: one weight per
   /// shape (>= 0, finite, positive sum; normalised) and full scaling
@@ -190,106 +188,7 @@ class Blender {
   Level_polygon blend_level(const Triangle_weights& weights, int level);
 
  private:
-  // A frame's normalised weights. Shape weights come as {slot 2p, slot 2p + 1}
-  // for each pair of slots p and shape s at (p * pair_stride + s) * 2; a
-  // stride of 0 repeats one row for all, as does a scaling stride of 0.
-  // `heaviest` is the heaviest shape of every triangle, or npos if it varies;
-  // no scaling weights mean 0 for all.
-  struct Frame_weights {
-    const double* shape;
-    std::size_t pair_stride;
-    std::size_t heaviest;
-    const double* scaling;
-    std::size_t scaling_stride;
-  };
-  // How a placed base vertex enters the mean of its level: the running sum
-  // (the vertex's position at its first use in the level, its partial sum
-  // after that) plus the placement goes to the partial sum, or at the last
-  // use, scaled by 1 / (1 + uses), to the position.
-  struct Base_update {
-    std::uint32_t from;   // a point of state_
-    std::uint32_t to;     // a point of state_
-    std::uint32_t scale;  // the scale's entry in scales_
-  };
-  // One triangle, in reconstruction order: its vertices, points of state_.
-  struct Step {
-    std::uint32_t start, end, detail;
-    std::uint32_t parent;  // the parent's slot; the root's: the x axis
-    std::array<Base_update, 2> base;
-  };
-  void plan_steps();
-  void plan_placement_order();
-  Frame_weights load(const std::vector<double>& weights, bool scaling);
-  Frame_weights load(const Triangle_weights& weights);
-  template <bool traced>
-  void reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace);
-  template <bool traced, class Count>
-  void reconstruct_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace);
-  template <bool traced>
-  void reconstruct_repaired(const Frame_weights& f, int stop_level, Blend_trace* trace);
-  template <bool traced, class Count>
-  void reconstruct_repaired_slots(const Frame_weights& f, Count n, std::size_t end, Blend_trace* trace);
-  template <bool traced>
-  void frame(const Frame_weights& f, int stop_level, Blend_trace* trace);
-  bool level_is_simple(int level);
-  template <class Count>
-  void blend_block(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
-  template <Triangle_blend kind, class Count>
-  void blend_pairs(const Frame_weights& f, Count n, std::size_t first, std::size_t size);
-  void place_polygon(const Frame_weights& f, int stop_level);
-  template <class Use>
-  void with_level_ids(int stop_level, const Use& use) const;
-  template <class Ids>
-  void blend_linearly(const Frame_weights& f, const Ids& ids);
-  template <class Ids>
-  void place_rigidly(const Frame_weights& f, const Ids& ids);
-  template <class Ids>
-  double mean_rotation_to_inputs(const Ids& ids) const;
-  void turn_block(std::size_t first, std::size_t size);
-  void place_root(const Frame_weights& f, Blend_trace* trace);
-  template <bool traced, bool in_slot_order>
-  void place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
-  template <bool traced, bool scaled, bool in_slot_order>
-  void place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
-  const Polygon_2d& output();
-
-  const Numeric_hierarchy* hierarchy_;
-  Blender_options options_;
-  std::unique_ptr<internal::Level_repair> repair_;  // with repair on
-  Repair_report report_;
-  internal::Simplicity_sweep sweep_;
-  std::vector<Point_2d> level_points_;  // a level polygon for the sweep
-  std::vector<Step> steps_;  // per slot, a padding slot included
-  // Per vertex id: the slot of the triangle whose weights its linear blend
-  // takes, the one that places it (the root's for the root's base).
-  std::vector<std::uint32_t> vertex_slot_;
-  std::vector<double> shape_share_;  // per shape, its weight summed over the placed vertices
-  std::vector<Point_2d> linear_;     // per vertex id, its linear blend in the frame
-  std::vector<double> unplaced_;  // a repaired frame's state_ before its placement
-  std::vector<double> unrepaired_;  // with repair on, the plain reconstruction before its placement
-  // Per block, its slots (from the block's first) in placement order.
-  std::vector<std::uint8_t> place_order_;
-  // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,
-  // twice; s_0 = 1 and s_m = 1 / (1 + m).
-  std::vector<double> scales_;
-  // Frame buffers.
-  std::vector<double> shape_weights_;
-  std::vector<double> scaling_weights_;  // per slot
-  // The placed base direction per slot, then 0 for the x axis.
-  std::vector<double> direction_;
-  // A block of slots at a time: the blended base and apex, then the base's
-  // half and the apex as placed vectors (scale 1, turned to the direction).
-  static constexpr std::size_t block = 128;
-  std::vector<double> base_;
-  std::vector<double> apex_x_;
-  std::vector<double> apex_y_;
-  std::vector<Point_2d> half_base_;
-  std::vector<Point_2d> apex_;
-  // Points as x, y: the position of every vertex id, then a partial sum per
-  // vertex id for the base vertices that two triangles of one level share.
-  // Point i starts at 2 i, the offset that steps_ store.
-  std::vector<double> state_;
-  Polygon_2d output_;
+  std::unique_ptr<internal::Blender_engine> engine_;
 };
 
 /// Blends the shapes of `h` with one weight per shape (>= 0, finite,

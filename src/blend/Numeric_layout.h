@@ -1,0 +1,67 @@
+// polyblend internals: the layout of a Numeric_hierarchy, which the blend
+// streams through (doc/blending.md). Private to the library: the public
+// header keeps only the accessors.
+#ifndef POLYBLEND_SRC_BLEND_NUMERIC_LAYOUT_H
+#define POLYBLEND_SRC_BLEND_NUMERIC_LAYOUT_H
+
+#include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/base/Point_2d.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace polyblend::internal {
+
+/// One shape's triangles in the slots 2p and 2p + 1, each field as
+/// {slot 2p, slot 2p + 1}: the relative angle; the base length and the
+/// apex coordinates of the frame blend; the excesses of the paper's blend
+/// (blend_triangle.h) and all bits set if the apex is left of the base (or
+/// on its line), none if right. The frame blend reads the first cache line
+/// only. A padding slot after an odd last slot holds zeros.
+struct alignas(64) Slot_pair {
+  double angle[2] = {0.0, 0.0};
+  double base[2] = {0.0, 0.0};
+  double apex_x[2] = {0.0, 0.0};
+  double apex_y[2] = {0.0, 0.0};
+  double at_apex[2] = {0.0, 0.0};
+  double at_start[2] = {0.0, 0.0};
+  double at_end[2] = {0.0, 0.0};
+  std::uint64_t left[2] = {0, 0};
+};
+
+/// Triangles flat in reconstruction order, the root first and then the
+/// levels from the top down to level 1 (within a level, latest removal
+/// first), two consecutive slots per record and shape.
+struct Numeric_layout {
+  Hierarchy_topology topology;
+  std::vector<Polygon_2d> points;
+
+  // Per slot.
+  std::vector<std::size_t> order;  // slot -> topology triangle
+  std::vector<std::size_t> slot;   // topology triangle -> slot
+  std::vector<Vertex_id> detail;
+  std::vector<Vertex_id> base_start;
+  std::vector<Vertex_id> base_end;
+  std::vector<std::size_t> parent_slot;  // the root's is its own slot, 0
+  // Slots of level L are [level_first_slot[L], level_first_slot[L - 1]).
+  std::vector<std::size_t> level_first_slot;
+
+  // Per pair of slots p and shape s, at p * n + s.
+  std::vector<Slot_pair> pairs;
+  // Per pair of slots: 1 if in both no two shapes' relative angles differ by
+  // more than pi, so that the blend need not wrap their differences.
+  std::vector<unsigned char> close_angles;
+
+  std::vector<Point_2d> root_midpoint;
+
+  std::size_t shape_count() const { return points.size(); }
+  /// The record of topology triangle t and shape s, and t's side of it.
+  const Slot_pair& record(std::size_t t, std::size_t s) const { return pairs[slot[t] / 2 * shape_count() + s]; }
+  std::size_t lane(std::size_t t) const { return slot[t] % 2; }
+};
+
+}  // namespace polyblend::internal
+
+#endif
