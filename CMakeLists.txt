@@ -116,6 +116,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
 add_library(polyblend_cli_support STATIC
   src/cli/shape_files.cpp
   src/cli/session.cpp
+  src/cli/command_support.cpp
   src/cli/view_server.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
 )
@@ -127,6 +128,13 @@ target_compile_options(polyblend_cli_support PRIVATE -Wall -Wextra)
 add_executable(polyblend_cli
   src/cli/main.cpp
   src/cli/commands.cpp
+  src/cli/hierarchy.cpp
+  src/cli/verify.cpp
+  src/cli/blend.cpp
+  src/cli/morph.cpp
+  src/cli/check.cpp
+  src/cli/distance.cpp
+  src/cli/stats.cpp
   src/cli/resample.cpp
   src/cli/eval.cpp
   src/cli/view.cpp

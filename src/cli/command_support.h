@@ -1,0 +1,50 @@
+// What the subcommands share beyond the session: timing, the kernel flag,
+// matching a hierarchy file to its shapes, writing a blend or a spec's
+// pictures, and reporting what a repair did.
+#ifndef POLYBLEND_CLI_COMMAND_SUPPORT_H
+#define POLYBLEND_CLI_COMMAND_SUPPORT_H
+
+#include "session.h"
+
+#include <polyblend/blend/Blender.h>
+#include <polyblend/io/hierarchy_json.h>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace polyblend::cli {
+
+/// The seconds since `start`.
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+/// Refuses a --kernel other than epick and epeck.
+void require_kernel(const std::string& kernel);
+
+/// Why level 0 of a hierarchy file is not exactly the shapes read from
+/// `paths` (empty when it is).
+std::string input_mismatch(const Hierarchy_document& doc, const std::vector<std::string>& paths,
+                           const std::vector<Polygon_2d>& shapes);
+
+/// The inputs faintly, the blend boldly, as SVG.
+void write_blend_svg(const std::string& path, const std::vector<Polygon_2d>& inputs, const Polygon_2d& blended);
+/// A blend as .poly, .wkt or .svg (with its inputs), by the extension of `path`.
+void write_polygon(const std::string& path, const Polygon_2d& polygon, const std::vector<Polygon_2d>& inputs);
+
+/// Says on standard error what the repair of `what` had to do beyond pulling
+/// vertices back; false when the output is not simple.
+bool report_repair(const Repair_report& r, const std::string& what);
+
+/// --groups-svg and --weights-svg: the pictures of a spec's groups and of
+/// its propagated weights.
+struct Picture_flags {
+  std::string groups_svg, weights_svg;
+  void add_to(CLI::App* sub);
+  void write(Spec_session& session, double t) const;
+};
+
+}  // namespace polyblend::cli
+
+#endif

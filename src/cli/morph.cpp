@@ -1,0 +1,125 @@
+#include "commands.h"
+#include "command_support.h"
+#include "session.h"
+#include "shape_files.h"
+
+#include <polyblend/base/limits.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/pictures/png.h>
+#include <polyblend/pictures/svg.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+namespace polyblend::cli {
+
+namespace {
+
+// A terminal progress bar; silent when standard error is not a terminal.
+class Progress_bar {
+ public:
+  explicit Progress_bar(std::size_t total) : total_(total), shown_(isatty(STDERR_FILENO)) {}
+  void step(std::size_t done) const {
+    if (!shown_) return;
+    const int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total_, 1));
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu frames", std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), done, total_);
+    if (done == total_) std::fputc('\n', stderr);
+  }
+
+ private:
+  std::size_t total_;
+  bool shown_;
+};
+
+// "frames/%04d.png" with frame k.
+std::string numbered(const std::string& pattern, std::size_t k) {
+  char buffer[4096];
+  std::snprintf(buffer, sizeof buffer, pattern.c_str(), static_cast<int>(k));
+  return buffer;
+}
+
+struct Morph_command {
+  std::string spec_path;
+  std::string output;
+  std::size_t strip = 0;
+  std::size_t frames = 0;
+  Blend_flags blending;
+  Picture_flags pictures;
+  Construction_flags construction;
+
+  int run() const {
+    Spec_session session(spec_path, construction, blending.options);
+    const std::string target = output.empty() ? session.spec().output : output;
+    if (target.empty()) throw CLI::ValidationError("--output", "give -o (the spec names no output)");
+    std::size_t count = strip ? strip : frames ? frames : session.spec().frames;
+    if (count < 2) count = 2;
+    const bool numbered_files = target.find('%') != std::string::npos;
+    const std::string extension = extension_of(target);
+    if (numbered_files && extension != ".svg" && extension != ".png")
+      throw CLI::ValidationError("--output", "numbered frames must be .svg or .png, not '" + extension + "'");
+    if (!numbered_files && extension != ".svg")
+      throw CLI::ValidationError("--output", "a morph goes to an animated .svg or to numbered frames (frames/%04d.png)");
+    std::vector<Polygon_2d> all;
+    const Progress_bar bar(count);
+    bool all_simple = true;
+    for (std::size_t k = 0; k < count; ++k) {
+      all.push_back(session.frame(static_cast<double>(k) / static_cast<double>(count - 1)));
+      all_simple &= report_repair(session.repair_report(), "frame " + std::to_string(k));
+      bar.step(k + 1);
+    }
+    std::vector<Polygon_2d> view = session.inputs();
+    view.insert(view.end(), all.begin(), all.end());
+    if (numbered_files) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::string file = numbered(target, k);
+        if (extension == ".png")
+          write_png(file, session.inputs(), all[k], view);
+        else
+          write_blend_svg(file, session.inputs(), all[k]);
+      }
+    } else if (strip) {
+      write_strip_svg(target, all, view);
+    } else {
+      write_animated_svg(target, all, session.inputs(), 4.0);
+    }
+    pictures.write(session, 0.0);
+    std::cout << "morph: " << count << " frames -> " << target << '\n';
+    return all_simple ? success : failure;
+  }
+
+  // A film strip like the paper's Fig. 11-13, every frame framed alike.
+  static void write_strip_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
+                              const std::vector<Polygon_2d>& view) {
+    Svg_canvas canvas(static_cast<int>(frames.size()), 1, 160);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const int column = static_cast<int>(k);
+      canvas.fit(column, 0, view);
+      canvas.polygon(column, 0, frames[k], "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
+      canvas.caption(column, 0, "t = " + format_double(std::round(100.0 * k / (frames.size() - 1)) / 100));
+    }
+    canvas.save(path);
+  }
+};
+
+}  // namespace
+
+void add_morph(CLI::App& app, int& exit_code) {
+  auto cmd = std::make_shared<Morph_command>();
+  CLI::App* sub = app.add_subcommand("morph", "Render the frames of a spec over time t in [0, 1]");
+  sub->add_option("spec", cmd->spec_path, "The spec (doc/weights.md)")->required()->check(CLI::ExistingFile);
+  sub->add_option("-o,--output", cmd->output,
+                  "morph.svg (animated), frames/%04d.svg or frames/%04d.png (default: the spec's output)");
+  // Every frame is kept until the output is written, so the count is capped.
+  const CLI::Range frame_count(std::size_t{1}, max_frames);
+  sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(frame_count);
+  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(frame_count);
+  cmd->blending.add_to(sub);
+  cmd->pictures.add_to(sub);
+  cmd->construction.add_to(sub);
+  sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
+}
+
+}  // namespace polyblend::cli
