@@ -86,6 +86,9 @@ add_library(polyblend
   src/hierarchy/largest_turning_distance.cpp
   src/hierarchy/Compatible_hierarchy_2.cpp
   src/hierarchy/verify_hierarchy.cpp
+  # the front door: Morph, Spec_morph
+  src/morph/Morph.cpp
+  src/morph/Spec_morph.cpp
 )
 add_library(polyblend::polyblend ALIAS polyblend)
 target_link_libraries(polyblend PUBLIC polyblend_numeric CGAL::CGAL Threads::Threads)

@@ -10,16 +10,11 @@ int main(int argc, char** argv) {
     std::cerr << "usage: build_and_verify OUT.svg A.poly B.poly ...\n";
     return 2;
   }
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<std::vector<Kernel::Point_2>> shapes;
-  for (int i = 2; i < argc; ++i) {
-    shapes.emplace_back();
-    for (const polyblend::Point_2d& p : polyblend::read_poly(argv[i])) shapes.back().emplace_back(p.x, p.y);
-  }
+  const std::vector<polyblend::Polygon_2d> shapes = polyblend::read_shape_files({argv + 2, argv + argc});
 
   // Vertices are removed from all shapes at once, each removal proven safe
   // by exact predicates; the size restriction (paper 5.2) is on by default.
-  const polyblend::Compatible_hierarchy_2<> hierarchy(shapes);
+  const polyblend::Compatible_hierarchy_2<> hierarchy(polyblend::kernel_points(shapes));
   const polyblend::Verification_result check = polyblend::verify_hierarchy(hierarchy);
 
   std::cout << hierarchy.topology().triangles().size() << " triangles, " << hierarchy.level_count() << " levels, "

@@ -5,6 +5,7 @@
 //   morph_with_influence SPEC.json OUT.svg
 #include <polyblend/polyblend.h>
 
+#include <cstdio>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -12,40 +13,24 @@ int main(int argc, char** argv) {
     std::cerr << "usage: morph_with_influence SPEC.json OUT.svg\n";
     return 2;
   }
-  polyblend::Blend_spec spec = polyblend::read_blend_spec(argv[1]);
-  std::vector<polyblend::Polygon_2d> inputs;
-  std::vector<std::vector<CGAL::Epick::Point_2>> shapes;
-  for (const std::string& file : spec.shapes) {
-    inputs.push_back(polyblend::read_poly(file));
-    shapes.emplace_back();
-    for (const polyblend::Point_2d& p : inputs.back()) shapes.back().emplace_back(p.x, p.y);
-  }
-  const polyblend::Numeric_hierarchy hierarchy =
-      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(shapes));
-  const polyblend::Weight_field field(hierarchy.topology(), polyblend::vertex_groups(spec), spec.sigma, spec.epsilon);
-  polyblend::Blender blender(hierarchy);
-  const std::vector<polyblend::Weight_track> influenced = polyblend::weight_tracks(spec);
-  for (polyblend::Blend_spec_group& group : spec.groups)
-    for (polyblend::Weight_key& key : group.keyframes) {
-      key.weights = {1 - key.time, key.time, 0};
-    }
-  const std::vector<polyblend::Weight_track> plain = polyblend::weight_tracks(spec);
+  polyblend::Spec_morph influenced(argv[1]);
+  polyblend::Blend_spec plain_spec = influenced.spec();
+  for (polyblend::Blend_spec_group& group : plain_spec.groups)
+    for (polyblend::Weight_key& key : group.keyframes) key.weights = {1 - key.time, key.time, 0};
+  polyblend::Spec_morph plain(plain_spec, influenced.shapes());
 
   const int frames = 7;
-  polyblend::Svg_canvas strip(frames, 2, 150);
-  polyblend::Group_weights weights(spec.groups.size(), spec.shapes.size());
-  for (int row = 0; row < 2; ++row)
+  std::vector<polyblend::Polygon_2d> strip;
+  std::vector<std::string> captions;
+  for (polyblend::Spec_morph* morph : {&influenced, &plain})
     for (int k = 0; k < frames; ++k) {
       const double t = k / (frames - 1.0);
-      weights.assign(row == 0 ? influenced : plain, t);
-      strip.fit(k, row, inputs);
-      strip.polygon(k, row, blender.blend(field.mix(weights)),
-                    "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
+      strip.push_back(morph->frame(t));
       char caption[48];
-      std::snprintf(caption, sizeof caption, "%st = %.2f", k ? "" : (row == 0 ? "influenced, " : "plain, "), t);
-      strip.caption(k, row, caption);
+      std::snprintf(caption, sizeof caption, "%st = %.2f", k ? "" : (morph == &plain ? "plain, " : "influenced, "), t);
+      captions.push_back(caption);
     }
-  strip.save(argv[2]);
+  polyblend::write_strip_svg(argv[2], strip, influenced.shapes(), captions, 2, 150);
   std::cout << "wrote " << argv[2] << '\n';
   return 0;
 }

@@ -18,28 +18,15 @@ int main(int argc, char** argv) {
   std::cout << "read " << outlines[0].size() << " and " << outlines[1].size() << " vertices\n";
 
   // 120 vertices each by arc length, both counterclockwise, the second
-  // started where it best matches the first's vertex 0 (turning function).
-  const std::vector<polyblend::Polygon_2d> shapes = polyblend::corresponding_outlines(outlines, 120);
-
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<std::vector<Kernel::Point_2>> exact(shapes.size());
-  for (std::size_t s = 0; s < shapes.size(); ++s)
-    for (const polyblend::Point_2d& p : shapes[s]) exact[s].emplace_back(p.x, p.y);
-  // The blender reads the numeric hierarchy, which must outlive it.
-  const polyblend::Numeric_hierarchy hierarchy =
-      polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(exact));
-  polyblend::Blender blender(hierarchy);
-
-  const int frames = 5;
-  polyblend::Svg_canvas strip(frames, 1, 160);
-  for (int k = 0; k < frames; ++k) {
-    const double t = static_cast<double>(k) / (frames - 1);
-    strip.fit(k, 0, shapes);
-    strip.polygon(k, 0, blender.blend({1 - t, t}),
-                  "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
-    strip.caption(k, 0, "t = " + std::to_string(t).substr(0, 4));
+  // started where it best matches the first's vertex 0.
+  polyblend::Morph morph(polyblend::corresponding_outlines(outlines, 120));
+  std::vector<polyblend::Polygon_2d> blends;
+  std::vector<std::string> captions;
+  for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    blends.push_back(morph.at(t));
+    captions.push_back("t = " + std::to_string(t).substr(0, 4));
   }
-  strip.save(argv[1]);
+  polyblend::write_strip_svg(argv[1], blends, morph.shapes(), captions);
   std::cout << "wrote " << argv[1] << '\n';
   return 0;
 }

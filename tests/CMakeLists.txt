@@ -45,6 +45,7 @@ polyblend_test(test_check_simple base/test_check_simple.cpp)
 target_include_directories(test_check_simple PRIVATE ${PROJECT_SOURCE_DIR}/src)
 polyblend_test(test_wkt_svg io/test_wkt_svg.cpp)
 polyblend_test(test_correspondence correspondence/test_correspondence.cpp)
+polyblend_test(test_morph morph/test_morph.cpp)
 polyblend_test(test_repair blend/test_repair.cpp)
 # The repair's parts are private: tested from their headers.
 target_include_directories(test_repair PRIVATE ${PROJECT_SOURCE_DIR}/src)

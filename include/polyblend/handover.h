@@ -24,6 +24,17 @@
 
 namespace polyblend {
 
+/// The shapes as points of a kernel (exact from doubles), for Compatible_hierarchy_2.
+template <class Traits = Epick_hierarchy_traits>
+std::vector<std::vector<typename Traits::Point_2>> kernel_points(const std::vector<Polygon_2d>& shapes) {
+  std::vector<std::vector<typename Traits::Point_2>> out;
+  for (const Polygon_2d& shape : shapes) {
+    out.emplace_back();
+    for (const Point_2d& p : shape) out.back().emplace_back(p.x, p.y);
+  }
+  return out;
+}
+
 /// The points of every shape as doubles (`CGAL::to_double`), indexed by vertex id.
 template <class Traits>
 std::vector<Polygon_2d> to_double_points(const Compatible_hierarchy_2<Traits>& hierarchy) {

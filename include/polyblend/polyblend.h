@@ -12,6 +12,8 @@
 #include <polyblend/hierarchy/verify_hierarchy.h>
 // Where the two worlds meet.
 #include <polyblend/handover.h>
+// The front door.
+#include <polyblend/morph.h>
 // Pictures (polyblend::pictures).
 #include <polyblend/pictures/png.h>
 #include <polyblend/pictures/svg.h>

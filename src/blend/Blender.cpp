@@ -709,18 +709,36 @@ void linear_blend(const Numeric_hierarchy& h, const std::vector<double>& weights
   }
 }
 
+namespace {
+
+// The weights at `along` in [0, shapes - 1], the position on the path
+// through the shapes.
+std::vector<double> weights_along_shapes(std::size_t shapes, double along) {
+  if (shapes == 1) return {1.0};
+  std::vector<double> w(shapes, 0.0);
+  const std::size_t from = std::min(static_cast<std::size_t>(along), shapes - 2);
+  w[from] = 1 - (along - static_cast<double>(from));
+  w[from + 1] = along - static_cast<double>(from);
+  return w;
+}
+
+}  // namespace
+
 std::vector<double> morph_through_shapes(std::size_t shapes, std::size_t frame, std::size_t frames) {
   if (shapes == 0 || frames < 2 || frame >= frames)
     throw Invalid_input(npos, npos,
                         "a morph through " + std::to_string(shapes) + " shapes has no frame " + std::to_string(frame) +
                             " of " + std::to_string(frames) + " (it needs a shape, 2 frames or more, and frame < frames)");
-  if (shapes == 1) return {1.0};
-  std::vector<double> w(shapes, 0.0);
-  const double along = static_cast<double>(frame) * static_cast<double>(shapes - 1) / static_cast<double>(frames - 1);
-  const std::size_t from = std::min(static_cast<std::size_t>(along), shapes - 2);
-  w[from] = 1 - (along - static_cast<double>(from));
-  w[from + 1] = along - static_cast<double>(from);
-  return w;
+  return weights_along_shapes(
+      shapes, static_cast<double>(frame) * static_cast<double>(shapes - 1) / static_cast<double>(frames - 1));
+}
+
+std::vector<double> morph_weights_at(std::size_t shapes, double t) {
+  if (shapes == 0 || !(t >= 0 && t <= 1))
+    throw Invalid_input(npos, npos,
+                        "a morph through " + std::to_string(shapes) + " shapes has no time " + number_text(t) +
+                            " (it needs a shape, and a time in [0, 1])");
+  return weights_along_shapes(shapes, t * static_cast<double>(shapes - 1));
 }
 
 }  // namespace polyblend

@@ -42,8 +42,8 @@ struct Blend_command {
   int run_spec() const {
     if (!inputs.empty() || !hierarchy.empty() || !weights.empty())
       throw CLI::ValidationError("--spec", "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
-    Spec_session session(spec, construction, blending.options);
-    write_polygon(output, session.frame(t), session.inputs());
+    Spec_morph session(spec, morph_options(construction, blending.options));
+    write_polygon(output, session.frame(t), session.shapes());
     pictures.write(session, t);
     return report_repair(session.repair_report(), "the blend") ? success : failure;
   }
@@ -51,7 +51,7 @@ struct Blend_command {
   int run() const {
     if (!spec.empty()) return run_spec();
     if (inputs.empty() && hierarchy.empty()) throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
-    const std::vector<Polygon_2d> shapes = hierarchy.empty() ? shapes_to_blend(inputs) : read_shapes(inputs);
+    const std::vector<Polygon_2d> shapes = hierarchy.empty() ? shapes_to_blend(inputs) : read_shape_files(inputs);
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
     std::vector<double> w = weights;
     if (w.empty()) w.assign(h.shape_count(), 1.0);

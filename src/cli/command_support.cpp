@@ -1,4 +1,5 @@
 #include "command_support.h"
+#include "shape_files.h"
 
 #include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
@@ -63,8 +64,8 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
 namespace {
 
 // Like the paper's Fig. 2: each input shape with its vertices coloured by group.
-void write_groups_svg(const std::string& path, const Spec_session& session) {
-  const auto& inputs = session.inputs();
+void write_groups_svg(const std::string& path, const Spec_morph& session) {
+  const auto& inputs = session.shapes();
   Svg_canvas canvas(static_cast<int>(inputs.size()), 1, 320);
   for (std::size_t s = 0; s < inputs.size(); ++s) {
     const int column = static_cast<int>(s);
@@ -82,7 +83,7 @@ void write_groups_svg(const std::string& path, const Spec_session& session) {
 
 // The propagated weights: every triangle of the hierarchy (on the mean shape)
 // in the mix of the shapes' colours given by its weights at time t.
-void write_weights_svg(const std::string& path, Spec_session& session, double t) {
+void write_weights_svg(const std::string& path, Spec_morph& session, double t) {
   const Polygon_2d blended = session.frame(t);
   const Triangle_weights& w = session.triangle_weights();
   const Numeric_hierarchy& h = session.hierarchy();
@@ -149,7 +150,7 @@ void Picture_flags::add_to(CLI::App* sub) {
   sub->add_option("--weights-svg", weights_svg, "Draw the triangles coloured by their propagated weights");
 }
 
-void Picture_flags::write(Spec_session& session, double t) const {
+void Picture_flags::write(Spec_morph& session, double t) const {
   if (!groups_svg.empty()) write_groups_svg(groups_svg, session);
   if (!weights_svg.empty()) write_weights_svg(weights_svg, session, t);
 }

@@ -42,7 +42,7 @@ bool report_repair(const Repair_report& r, const std::string& what);
 struct Picture_flags {
   std::string groups_svg, weights_svg;
   void add_to(CLI::App* sub);
-  void write(Spec_session& session, double t) const;
+  void write(Spec_morph& session, double t) const;
 };
 
 }  // namespace polyblend::cli

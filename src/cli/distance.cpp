@@ -18,7 +18,7 @@ void add_distance(CLI::App& app, int& exit_code) {
   sub->add_option("shapes", cmd->inputs, "Two shapes (.poly)")->required()->expected(2)->check(CLI::ExistingFile);
   sub->add_flag("--details", cmd->details, "Also print the optimal shift and rotation");
   sub->callback([cmd, &exit_code] {
-    const std::vector<Polygon_2d> shapes = read_shapes(cmd->inputs);
+    const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);
     const Turning_distance_result r = naming_files(cmd->inputs, [&] { return turning_function_distance_details(shapes[0], shapes[1]); });
     std::cout << format_double(r.distance) << '\n';
     if (cmd->details) std::cout << "shift " << format_double(r.shift) << "\nrotation " << format_double(r.rotation) << '\n';

@@ -23,7 +23,7 @@ struct Hierarchy_command {
 
   template <class Traits>
   int run() const {
-    const std::vector<Polygon_2d> shapes = read_shapes(inputs);
+    const std::vector<Polygon_2d> shapes = read_shape_files(inputs);
     const auto start = std::chrono::steady_clock::now();
     const Compatible_hierarchy_2<Traits> h = build<Traits>(inputs, shapes, construction);
     const double seconds = seconds_since(start);

@@ -51,7 +51,7 @@ struct Morph_command {
   Construction_flags construction;
 
   int run() const {
-    Spec_session session(spec_path, construction, blending.options);
+    Spec_morph session(spec_path, morph_options(construction, blending.options));
     const std::string target = output.empty() ? session.spec().output : output;
     if (target.empty()) throw CLI::ValidationError("--output", "give -o (the spec names no output)");
     std::size_t count = strip ? strip : frames ? frames : session.spec().frames;
@@ -70,37 +70,27 @@ struct Morph_command {
       all_simple &= report_repair(session.repair_report(), "frame " + std::to_string(k));
       bar.step(k + 1);
     }
-    std::vector<Polygon_2d> view = session.inputs();
+    std::vector<Polygon_2d> view = session.shapes();
     view.insert(view.end(), all.begin(), all.end());
     if (numbered_files) {
       for (std::size_t k = 0; k < count; ++k) {
         const std::string file = numbered(target, k);
         if (extension == ".png")
-          write_png(file, session.inputs(), all[k], view);
+          write_png(file, session.shapes(), all[k], view);
         else
-          write_blend_svg(file, session.inputs(), all[k]);
+          write_blend_svg(file, session.shapes(), all[k]);
       }
     } else if (strip) {
-      write_strip_svg(target, all, view);
+      std::vector<std::string> captions;
+      for (std::size_t k = 0; k < count; ++k)
+        captions.push_back("t = " + format_double(std::round(100.0 * k / (count - 1)) / 100));
+      write_strip_svg(target, all, view, captions);
     } else {
-      write_animated_svg(target, all, session.inputs(), 4.0);
+      write_animated_svg(target, all, session.shapes(), 4.0);
     }
     pictures.write(session, 0.0);
     std::cout << "morph: " << count << " frames -> " << target << '\n';
     return all_simple ? success : failure;
-  }
-
-  // A film strip like the paper's Fig. 11-13, every frame framed alike.
-  static void write_strip_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
-                              const std::vector<Polygon_2d>& view) {
-    Svg_canvas canvas(static_cast<int>(frames.size()), 1, 160);
-    for (std::size_t k = 0; k < frames.size(); ++k) {
-      const int column = static_cast<int>(k);
-      canvas.fit(column, 0, view);
-      canvas.polygon(column, 0, frames[k], "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
-      canvas.caption(column, 0, "t = " + format_double(std::round(100.0 * k / (frames.size() - 1)) / 100));
-    }
-    canvas.save(path);
   }
 };
 

@@ -92,7 +92,7 @@ struct Resample_command {
     if (!keep.empty()) options.anchors = parse_keep(keep, inputs);
     options.align_starts = !no_align;
     const std::vector<std::string> outputs = output_paths(inputs, directory);
-    const std::vector<Polygon_2d> outlines = read_shapes(inputs);
+    const std::vector<Polygon_2d> outlines = read_shape_files(inputs);
     const std::vector<Polygon_2d> shapes =
         naming_files(inputs, [&] { return corresponding_outlines(outlines, n, options); });
     std::error_code error;

@@ -1,43 +1,26 @@
 #include "shape_files.h"
 
-#include <polyblend/io/shape_file.h>
 #include <polyblend/correspondence/resample.h>
 
-#include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 namespace polyblend::cli {
 
-std::string extension_of(const std::string& path) {
-  const std::size_t dot = path.rfind('.');
-  return dot == std::string::npos ? "" : path.substr(dot);
-}
+std::string extension_of(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
-std::string stem_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return name.substr(0, name.rfind('.'));
-}
-
-std::vector<Polygon_2d> read_shapes(const std::vector<std::string>& paths) {
-  std::vector<Polygon_2d> shapes;
-  for (const std::string& path : paths) shapes.push_back(read_shape_file(path));
-  return shapes;
-}
+std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths) {
-  std::vector<Polygon_2d> shapes = read_shapes(paths);
-  const auto size_differs = [&](const Polygon_2d& p) { return p.size() != shapes.front().size(); };
-  if (shapes.empty() || std::none_of(shapes.begin(), shapes.end(), size_differs)) return shapes;
-  std::size_t n = 0;
+  std::vector<Polygon_2d> shapes = read_shape_files(paths);
   std::string counts;
-  for (const Polygon_2d& p : shapes) {
-    n = std::max(n, p.size());
-    counts += (counts.empty() ? "" : ", ") + std::to_string(p.size());
-  }
-  std::cerr << "polyblend: note: the shapes have " << counts << " vertices; blending corresponding outlines of " << n
-            << " vertices each, by arc length (polyblend resample makes them as files)\n";
-  return naming_files(paths, [&] { return corresponding_outlines(shapes, n); });
+  for (const Polygon_2d& p : shapes) counts += (counts.empty() ? "" : ", ") + std::to_string(p.size());
+  bool corresponded = false;
+  std::vector<Polygon_2d> ready = naming_files(paths, [&] { return outlines_to_blend(shapes, corresponded); });
+  if (corresponded)
+    std::cerr << "polyblend: note: the shapes have " << counts << " vertices; blending corresponding outlines of "
+              << ready.front().size() << " vertices each, by arc length (polyblend resample makes them as files)\n";
+  return ready;
 }
 
 }  // namespace polyblend::cli

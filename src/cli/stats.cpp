@@ -19,7 +19,7 @@ void add_stats(CLI::App& app, int& exit_code) {
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] {
     if (cmd->inputs.size() < 2) throw CLI::ValidationError("shapes", "give at least two shapes");
-    const std::vector<Polygon_2d> shapes = read_shapes(cmd->inputs);
+    const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);
     std::cout << std::left << std::setw(48) << "shapes" << std::right << std::setw(8) << "levels" << std::setw(11)
               << "triangles" << std::setw(10) << "inserted" << std::setw(9) << "d_max" << '\n';
     auto row = [&](const std::vector<std::size_t>& members) {

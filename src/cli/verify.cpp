@@ -21,7 +21,7 @@ struct Verify_command {
   int run(const Hierarchy_document& doc) const {
     const auto points = naming_files({hierarchy}, [&] { return points_of<Traits>(doc); });
     if (!inputs.empty()) {
-      const std::string mismatch = input_mismatch(doc, inputs, read_shapes(inputs));
+      const std::string mismatch = input_mismatch(doc, inputs, read_shape_files(inputs));
       if (!mismatch.empty()) {
         std::cout << hierarchy << ": invalid: " << mismatch << '\n';
         return failure;

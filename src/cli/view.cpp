@@ -1,5 +1,6 @@
 // polyblend view: the interactive blend in the browser (doc/view.md).
 #include "commands.h"
+#include "shape_files.h"
 #include "session.h"
 #include "view_server.h"
 
@@ -24,11 +25,11 @@ struct View_command {
 
   bool is_spec() const { return inputs.size() == 1 && inputs[0].size() > 5 && inputs[0].substr(inputs[0].size() - 5) == ".json"; }
 
-  std::unique_ptr<Spec_session> session() const {
-    if (is_spec()) return std::make_unique<Spec_session>(inputs[0], construction, blending.options);
+  std::unique_ptr<Spec_morph> session() const {
+    if (is_spec()) return std::make_unique<Spec_morph>(inputs[0], morph_options(construction, blending.options));
     std::vector<Polygon_2d> shapes = shapes_to_blend(inputs);
     Blend_spec spec = uniform_spec(inputs, shapes.front().size());
-    return std::make_unique<Spec_session>(std::move(spec), std::move(shapes), construction, blending.options);
+    return std::make_unique<Spec_morph>(std::move(spec), std::move(shapes), morph_options(construction, blending.options));
   }
 
   // The system's browser, if there is one; the URL is printed either way.
@@ -43,7 +44,7 @@ struct View_command {
   }
 
   int run() const {
-    const std::unique_ptr<Spec_session> s = session();
+    const std::unique_ptr<Spec_morph> s = session();
     View_server server(*s, port);
     const Numeric_hierarchy& h = s->hierarchy();
     std::cout << "polyblend view: " << h.shape_count() << " shapes, " << h.input_vertex_count() << " vertices, "

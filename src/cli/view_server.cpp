@@ -1,4 +1,5 @@
 #include "view_server.h"
+#include "shape_files.h"
 
 #include "web_assets.h"
 
@@ -64,7 +65,7 @@ std::vector<double> shape_weights(const json& value, const std::string& name, st
 
 // The session's spec as one frame: each group's weights as given, or its
 // track's at time t; the scaling flags and sigma as given or the spec's.
-Frame_request parse_frame_request(const std::string& body, const Spec_session& session) {
+Frame_request parse_frame_request(const std::string& body, const Spec_morph& session) {
   json request;
   try {
     request = json::parse(body);
@@ -80,7 +81,7 @@ Frame_request parse_frame_request(const std::string& body, const Spec_session& s
   Frame_request out;
   out.frame = session.spec();
   Blend_spec& frame = out.frame;
-  const std::size_t groups = frame.groups.size(), shapes = session.inputs().size();
+  const std::size_t groups = frame.groups.size(), shapes = session.shapes().size();
   const double t = request.contains("t") ? number_field(request["t"], "t", 0, 1) : 0.0;
   for (std::size_t g = 0; g < groups; ++g) {
     Blend_spec_group& group = frame.groups[g];
@@ -131,7 +132,7 @@ json points_json(const Polygon_2d& polygon) {
   return out;
 }
 
-const Polygon_2d& main_polygon(Spec_session& session, const Frame_request& r, Polygon_2d& linear) {
+const Polygon_2d& main_polygon(Spec_morph& session, const Frame_request& r, Polygon_2d& linear) {
   session.set_repair(r.repair);
   if (!r.linear) return session.frame(r.frame);
   linear = session.linear_frame(r.frame);
@@ -140,7 +141,7 @@ const Polygon_2d& main_polygon(Spec_session& session, const Frame_request& r, Po
 
 // The hierarchy at a level: its polygon, and the triangles above the level
 // (all their vertices are alive there) as indices into it, with their levels.
-json level_json(Spec_session& session, const Frame_request& r) {
+json level_json(Spec_morph& session, const Frame_request& r) {
   session.set_repair(r.repair);
   const Level_polygon level = session.level_frame(r.frame, r.level);
   const Hierarchy_topology& topology = session.hierarchy().topology();
@@ -167,7 +168,7 @@ void append_points(std::string& out, const Polygon_2d& polygon) {
   out += ']';
 }
 
-std::string blend_text(Spec_session& session, const Frame_request& r) {
+std::string blend_text(Spec_morph& session, const Frame_request& r) {
   std::string out = "{\"points\":";
   Polygon_2d linear;
   append_points(out, main_polygon(session, r, linear));
@@ -195,12 +196,12 @@ std::string stem_of(const std::string& path) {
   return name.substr(0, name.rfind('.'));
 }
 
-json info_json(const Spec_session& session) {
+json info_json(const Spec_morph& session) {
   const Blend_spec& spec = session.spec();
   const Numeric_hierarchy& h = session.hierarchy();
   json shapes = json::array();
   for (std::size_t s = 0; s < spec.shapes.size(); ++s)
-    shapes.push_back({{"name", stem_of(spec.shapes[s])}, {"points", points_json(session.inputs()[s])}});
+    shapes.push_back({{"name", stem_of(spec.shapes[s])}, {"points", points_json(session.shapes()[s])}});
   json groups = json::array();
   bool morph = false;
   for (std::size_t g = 0; g < spec.groups.size(); ++g) {
@@ -255,12 +256,12 @@ bool is_loopback_address(const std::string& address) {
 }
 
 struct View_server::Impl {
-  Spec_session& session;
+  Spec_morph& session;
   std::mutex mutex;  // one request at a time on the session
   httplib::Server server;
   int port = 0;  // set once bound, before serving
 
-  explicit Impl(Spec_session& s) : session(s) {}
+  explicit Impl(Spec_morph& s) : session(s) {}
 
   // Runs `respond` on the session under the lock; refused settings are 400.
   template <class F>
@@ -334,7 +335,7 @@ struct View_server::Impl {
   }
 };
 
-View_server::View_server(Spec_session& session, int port) : impl_(std::make_unique<Impl>(session)) {
+View_server::View_server(Spec_morph& session, int port) : impl_(std::make_unique<Impl>(session)) {
   impl_->route();
   if (port == 0)
     port_ = impl_->server.bind_to_any_port("127.0.0.1");

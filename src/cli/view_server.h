@@ -28,7 +28,7 @@ class View_server {
  public:
   /// Binds 127.0.0.1:`port`, or a free port for 0. Throws
   /// std::runtime_error when the port cannot be bound.
-  View_server(Spec_session& session, int port = 0);
+  View_server(Spec_morph& session, int port = 0);
   ~View_server();
   View_server(const View_server&) = delete;
   View_server& operator=(const View_server&) = delete;

@@ -369,4 +369,13 @@ std::vector<Polygon_2d> corresponding_outlines(const std::vector<Polygon_2d>& ou
   return out;
 }
 
+std::vector<Polygon_2d> outlines_to_blend(std::vector<Polygon_2d> outlines, bool& corresponded) {
+  const auto count_differs = [&](const Polygon_2d& p) { return p.size() != outlines.front().size(); };
+  corresponded = !outlines.empty() && std::any_of(outlines.begin(), outlines.end(), count_differs);
+  if (!corresponded) return outlines;
+  std::size_t n = 0;
+  for (const Polygon_2d& p : outlines) n = std::max(n, p.size());
+  return corresponding_outlines(outlines, n);
+}
+
 }  // namespace polyblend

@@ -17,4 +17,10 @@ Polygon_2d read_shape_file(const std::string& path) {
   throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
 }
 
+std::vector<Polygon_2d> read_shape_files(const std::vector<std::string>& paths) {
+  std::vector<Polygon_2d> shapes;
+  for (const std::string& path : paths) shapes.push_back(read_shape_file(path));
+  return shapes;
+}
+
 }  // namespace polyblend

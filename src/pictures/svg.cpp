@@ -2,6 +2,7 @@
 #include <polyblend/io/poly.h>
 #include <polyblend/pictures/svg.h>
 #include <polyblend/io/text_file.h>
+#include <polyblend/base/numbers.h>
 
 #include <algorithm>
 #include <cmath>
@@ -98,6 +99,68 @@ void write_animated_svg(const std::string& path, const std::vector<Polygon_2d>& 
   for (std::size_t k = 0; k < frames.size(); ++k) out << (k ? ";" : "") << svg_path_data(frames[k], view);
   out << "\"/>\n</path>\n</svg>\n";
   write_text_file(path, out.str());
+}
+
+void write_strip_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
+                     const std::vector<Polygon_2d>& view, const std::vector<std::string>& captions, int rows,
+                     double panel_size) {
+  const int count = static_cast<int>(frames.size()), columns = (count + rows - 1) / std::max(rows, 1);
+  Svg_canvas canvas(columns, rows, panel_size);
+  for (int k = 0; k < count; ++k) {
+    const int column = k % columns, row = k / columns;
+    canvas.fit(column, row, view);
+    canvas.polygon(column, row, frames[k], "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
+    if (static_cast<std::size_t>(k) < captions.size()) canvas.caption(column, row, captions[k]);
+  }
+  canvas.save(path);
+}
+
+namespace {
+
+constexpr double two_pi = 2 * pi;
+
+// Theta(x) for any x: the pieces on [0, 1), and Theta(x + 1) = Theta(x) + 2 pi.
+double theta(const Turning_function& f, double x) {
+  const double turns = std::floor(x);
+  const auto piece = std::upper_bound(f.breakpoints.begin(), f.breakpoints.end(), x - turns) - f.breakpoints.begin() - 1;
+  return f.angles[static_cast<std::size_t>(piece)] + two_pi * turns;
+}
+
+// The staircase of s -> Theta(s + shift) + rotation over s in [0, 1], with s
+// drawn 2 pi long so that one unit of arc length looks like a full turn.
+Polygon_2d staircase(const Turning_function& f, double shift, double rotation) {
+  std::vector<double> starts{0.0};
+  for (double b : f.breakpoints) starts.push_back(b - shift - std::floor(b - shift));
+  std::sort(starts.begin(), starts.end());
+  starts.push_back(1.0);
+  Polygon_2d graph;
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+    // The middle of the step, not its end, decides its piece despite rounding.
+    const double level = theta(f, (starts[k] + starts[k + 1]) / 2 + shift) + rotation;
+    graph.push_back({two_pi * starts[k], level});
+    graph.push_back({two_pi * starts[k + 1], level});
+  }
+  return graph;
+}
+
+}  // namespace
+
+void write_turning_distance_svg(const std::string& path, const Polygon_2d& a, const Polygon_2d& b,
+                                const Turning_distance_result& distance) {
+  const Polygon_2d theta_a = staircase(turning_function(a), distance.shift, distance.rotation);
+  const Polygon_2d theta_b = staircase(turning_function(b), 0.0, 0.0);
+  Svg_canvas canvas(3, 1, 260);
+  canvas.fit(0, 0, {a});
+  canvas.polygon(0, 0, a, "fill=\"#d8573b\" fill-opacity=\"0.3\" stroke=\"#7a2a17\" stroke-width=\"1.5\"");
+  canvas.caption(0, 0, "A");
+  canvas.fit(1, 0, {b});
+  canvas.polygon(1, 0, b, "fill=\"#3b7dd8\" fill-opacity=\"0.3\" stroke=\"#123\" stroke-width=\"1.5\"");
+  canvas.caption(1, 0, "B");
+  canvas.fit(2, 0, {theta_a, theta_b});
+  canvas.polyline(2, 0, theta_a, "fill=\"none\" stroke=\"#d8573b\" stroke-width=\"1.5\"");
+  canvas.polyline(2, 0, theta_b, "fill=\"none\" stroke=\"#3b7dd8\" stroke-width=\"1.5\"");
+  canvas.caption(2, 0, "turning functions, distance " + std::to_string(distance.distance).substr(0, 5));
+  canvas.save(path);
 }
 
 std::string level_colour(int level, int levels) {

@@ -21,7 +21,7 @@ namespace {
 
 using nlohmann::json;
 using polyblend::Polygon_2d;
-using polyblend::cli::Spec_session;
+using polyblend::Spec_morph;
 using polyblend::cli::View_server;
 
 const std::string specs = std::string(POLYBLEND_TEST_DATA_DIR) + "/../../examples/specs/";
@@ -29,7 +29,7 @@ const std::string specs = std::string(POLYBLEND_TEST_DATA_DIR) + "/../../example
 // A server on a free port, serving from a thread until the end of the test.
 class Running_server {
  public:
-  explicit Running_server(Spec_session& session) : server_(session), thread_([this] { server_.run(); }) {}
+  explicit Running_server(Spec_morph& session) : server_(session), thread_([this] { server_.run(); }) {}
   ~Running_server() {
     server_.stop();
     thread_.join();
@@ -57,17 +57,16 @@ void expect_same_polygon(const Polygon_2d& actual, const Polygon_2d& expected) {
 }
 
 // The repair's fixtures were found on hierarchies of the greedy schedule.
-polyblend::cli::Construction_flags greedy() {
-  polyblend::cli::Construction_flags flags;
-  flags.schedule = polyblend::Removal_schedule::greedy;
-  return flags;
+polyblend::Morph_options greedy() {
+  polyblend::Morph_options options;
+  options.construction.schedule = polyblend::Removal_schedule::greedy;
+  return options;
 }
 
 // The library's own hierarchy of a session's shapes.
-polyblend::Numeric_hierarchy library_hierarchy(const Spec_session& session,
-                                               const polyblend::cli::Construction_flags& flags = {}) {
-  const auto kernel_shapes = polyblend::cli::kernel_points<polyblend::Epick_hierarchy_traits>(session.inputs());
-  return polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes, flags.options()));
+polyblend::Numeric_hierarchy library_hierarchy(const Spec_morph& session, const polyblend::Morph_options& options = {}) {
+  const auto kernel_shapes = polyblend::kernel_points(session.shapes());
+  return polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes, options.construction));
 }
 
 json post(const Running_server& server, const std::string& path, const json& body, int expected_status = 200) {
@@ -83,11 +82,11 @@ class View_server_set : public ::testing::Test {
  protected:
   View_server_set()
       : files(polyblend_test::set_files("paper-bird-donkey-n200")),
-        session(polyblend::cli::uniform_spec(files, 200), polyblend::cli::read_shapes(files), {}),
+        session(polyblend::cli::uniform_spec(files, 200), polyblend::read_shape_files(files), {}),
         server(session) {}
 
   std::vector<std::string> files;
-  Spec_session session;
+  Spec_morph session;
   Running_server server;
 };
 
@@ -109,7 +108,7 @@ TEST_F(View_server_set, BlendIsTheLibrarysBlendBitForBit) {
 // self-intersecting blend comes back simple.
 TEST(View_server, RepairIsTheLibrarysRepairedBlend) {
   const std::vector<std::string> files = polyblend_test::set_files("jet-spider-n300");
-  Spec_session session(polyblend::cli::uniform_spec(files, 300), polyblend::cli::read_shapes(files), greedy());
+  Spec_morph session(polyblend::cli::uniform_spec(files, 300), polyblend::read_shape_files(files), greedy());
   Running_server server(session);
   const polyblend::Numeric_hierarchy h = library_hierarchy(session, greedy());
   const std::vector<double> weights{0.5, 0.5};
@@ -128,7 +127,7 @@ TEST(View_server, RepairIsTheLibrarysRepairedBlend) {
 TEST(View_server, RepairAnswerSaysHowFarTheLastResortPulled) {
   const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
   const std::vector<std::string> files = {dir + "a.poly", dir + "b.poly"};
-  Spec_session session(polyblend::cli::uniform_spec(files, 25), polyblend::cli::read_shapes(files), greedy());
+  Spec_morph session(polyblend::cli::uniform_spec(files, 25), polyblend::read_shape_files(files), greedy());
   Running_server server(session);
   const polyblend::Numeric_hierarchy h = library_hierarchy(session, greedy());
   const std::vector<double> weights{0.79048283710144462, 0.11343992014881224};
@@ -162,7 +161,7 @@ TEST_F(View_server_set, SpecDownloadReproducesTheFrame) {
   ASSERT_EQ(spec.groups.size(), 1u);
   EXPECT_EQ(spec.groups[0].weights, (std::vector<double>{0.4, 0.9}));
   EXPECT_TRUE(spec.groups[0].scaling);
-  Spec_session again(std::move(spec), {}, {});
+  Spec_morph again(std::move(spec), {}, {});
   expect_same_polygon(again.frame(0.0), shown);
 }
 
@@ -249,7 +248,7 @@ TEST(View_server, LoopbackAddresses) {
 
 // A spec with groups: the server's blend is the weight field's.
 TEST(View_server, GroupBlendIsTheWeightFieldsBlend) {
-  Spec_session session(specs + "turkey-with-duck-head.json", {});
+  Spec_morph session(specs + "turkey-with-duck-head.json");
   Running_server server(session);
   const std::vector<std::vector<double>> weights{{0.2, 0.8, 0.0}, {0.1, 0.0, 0.9}};
   const json answer = post(server, "/api/blend", {{"weights", weights}, {"sigma", 2.5}, {"scaling", {true, false}}});
@@ -263,10 +262,10 @@ TEST(View_server, GroupBlendIsTheWeightFieldsBlend) {
 
 // A morph spec: a frame without weights is the spec's at time t, as `blend --spec --t` gives it.
 TEST(View_server, MorphFrameIsTheSpecsFrame) {
-  Spec_session session(specs + "dog-to-duck-via-turkey.json", {});
+  Spec_morph session(specs + "dog-to-duck-via-turkey.json");
   Running_server server(session);
   const json answer = post(server, "/api/blend", {{"t", 0.35}});
-  Spec_session reference(specs + "dog-to-duck-via-turkey.json", {});
+  Spec_morph reference(specs + "dog-to-duck-via-turkey.json");
   expect_same_polygon(points_of(answer["points"]), reference.frame(0.35));
 }
 

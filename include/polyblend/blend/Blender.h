@@ -211,6 +211,10 @@ void linear_blend(const Numeric_hierarchy& h, const std::vector<double>& weights
 /// shape to the next, two shapes at a time.
 std::vector<double> morph_through_shapes(std::size_t shapes, std::size_t frame, std::size_t frames);
 
+/// The shape weights at time t in [0, 1] of a morph through `shapes` (>= 1)
+/// shapes in order, as morph_through_shapes at a continuous time.
+std::vector<double> morph_weights_at(std::size_t shapes, double t);
+
 }  // namespace polyblend
 
 #endif

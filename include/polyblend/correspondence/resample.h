@@ -69,6 +69,11 @@ struct Correspondence_options {
 std::vector<Polygon_2d> corresponding_outlines(const std::vector<Polygon_2d>& outlines, std::size_t n,
                                                const Correspondence_options& options = {});
 
+/// Outlines ready to blend: as given when they all have one vertex count;
+/// else their corresponding outlines of the largest count
+/// (corresponding_outlines with default options), and `corresponded` says so.
+std::vector<Polygon_2d> outlines_to_blend(std::vector<Polygon_2d> outlines, bool& corresponded);
+
 }  // namespace polyblend
 
 #endif

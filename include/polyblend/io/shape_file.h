@@ -4,9 +4,11 @@
 #ifndef POLYBLEND_IO_SHAPE_FILE_H
 #define POLYBLEND_IO_SHAPE_FILE_H
 
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
 
 #include <string>
+#include <vector>
 
 namespace polyblend {
 
@@ -14,6 +16,22 @@ namespace polyblend {
 /// read_wkt_polygon, read_svg_file with its default options). Throws
 /// File_error naming the file, for an unknown extension too.
 Polygon_2d read_shape_file(const std::string& path);
+
+/// One outline per path (read_shape_file).
+std::vector<Polygon_2d> read_shape_files(const std::vector<std::string>& paths);
+
+/// Runs f, turning an Invalid_input about shape s into a File_error naming
+/// `paths[s]` (and the vertex), so that the user learns which file to fix.
+template <class F>
+auto naming_files(const std::vector<std::string>& paths, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Invalid_input& e) {
+    if (e.shape() >= paths.size()) throw;
+    const std::string vertex = e.vertex() == Invalid_input::npos ? "" : "vertex " + std::to_string(e.vertex()) + ": ";
+    throw File_error(paths[e.shape()] + ": " + vertex + e.reason());
+  }
+}
 
 }  // namespace polyblend
 

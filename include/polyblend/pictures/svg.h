@@ -5,6 +5,7 @@
 
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/correspondence/Turning_function_2.h>
 
 #include <sstream>
 #include <string>
@@ -60,6 +61,20 @@ class Svg_canvas {
 /// over the input shapes drawn faintly. Plays in a browser.
 void write_animated_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
                         const std::vector<Polygon_2d>& inputs, double seconds);
+
+/// A film strip like the paper's Fig. 11-13: `frames` in panels of
+/// `panel_size` units, row by row in `rows` rows, every panel framed to show
+/// all of `view`, each frame over its caption (captions[k]; none where the
+/// list ends).
+void write_strip_svg(const std::string& path, const std::vector<Polygon_2d>& frames,
+                     const std::vector<Polygon_2d>& view, const std::vector<std::string>& captions, int rows = 1,
+                     double panel_size = 160.0);
+
+/// The picture of a turning-function distance (Turning_function_2.h): the
+/// shapes a and b, and their turning functions, a's shifted and rotated as
+/// `distance` aligns it.
+void write_turning_distance_svg(const std::string& path, const Polygon_2d& a, const Polygon_2d& b,
+                                const Turning_distance_result& distance);
 
 /// A colour for level `level` of `levels` (fine levels light, coarse dark), as "#rrggbb".
 std::string level_colour(int level, int levels);
