@@ -3,6 +3,7 @@
 #include <polyblend/base/numbers.h>
 #include <polyblend/base/Invalid_input.h>
 #include "blend/blend_triangle.h"
+#include "blend/weight_rules.h"
 #include <polyblend/base/shape_measures.h>
 
 #include "Lanes.h"
@@ -33,27 +34,17 @@ std::string triangle_prefix(std::size_t triangle) {
 }
 
 // Checks one row of shape weights (of `triangle`, or the uniform row when
-// npos) and returns its sum.
-double checked_weight_sum(const double* w, std::size_t n, std::size_t triangle) {
+// npos) by the rule of every blend (weight_rules.h), and returns its sum.
+double checked_weight_sum(const double* w, std::size_t count, std::size_t expected, std::size_t triangle) {
+  if (const auto violation = internal::check_weights(w, count, expected))
+    throw Invalid_input(violation->item, npos, triangle_prefix(triangle) + violation->reason);
   double sum = 0.0;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (!std::isfinite(w[s]))
-      throw Invalid_input(s, npos, triangle_prefix(triangle) + "weight " + number_text(w[s]) + " is not finite");
-    if (w[s] < 0)
-      throw Invalid_input(s, npos, triangle_prefix(triangle) + "weight " + number_text(w[s]) + " is negative");
-    sum += w[s];
-  }
-  if (!(sum > 0) || !std::isfinite(sum))
-    throw Invalid_input(npos, npos,
-                        triangle_prefix(triangle) + "the weights must have a positive finite sum, not " + number_text(sum));
+  for (std::size_t s = 0; s < count; ++s) sum += w[s];
   return sum;
 }
 
 double checked_weight_sum(const std::vector<double>& weights, std::size_t n) {
-  if (weights.size() != n)
-    throw Invalid_input(npos, npos,
-                        "expected " + std::to_string(n) + " weights (one per shape), got " + std::to_string(weights.size()));
-  return checked_weight_sum(weights.data(), n, npos);
+  return checked_weight_sum(weights.data(), weights.size(), n, npos);
 }
 
 // The share of one shape in a row of weights: weight / sum, or 0 below 2^-500.
@@ -134,6 +125,10 @@ void with_shape_count(std::size_t n, Run&& run) {
 }
 
 }  // namespace
+
+void validate_weights(const std::vector<double>& weights, std::size_t shape_count) {
+  checked_weight_sum(weights, shape_count);
+}
 
 Triangle_weights Triangle_weights::uniform(const Numeric_hierarchy& h, const std::vector<double>& weights,
                                            double scaling) {
@@ -275,7 +270,7 @@ Blender_engine::Frame_weights Blender_engine::load(const Triangle_weights& weigh
                             std::to_string(weights.scaling.size()));
   for (std::size_t t = 0; t < count; ++t) {
     const double* row = weights.shape.data() + t * n;
-    const double sum = checked_weight_sum(row, n, t);
+    const double sum = checked_weight_sum(row, n, n, t);
     const std::size_t k = h.slot(t);
     for (std::size_t s = 0; s < n; ++s) shape_weights_[(k / 2 * n + s) * 2 + k % 2] = blend_share(row[s], sum);
     const double ws = weights.scaling[t];

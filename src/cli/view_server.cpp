@@ -53,13 +53,14 @@ const json& array_field(const json& value, const std::string& name, std::size_t 
 
 std::vector<double> shape_weights(const json& value, const std::string& name, std::size_t shape_count) {
   std::vector<double> out;
-  double sum = 0;
-  for (std::size_t s = 0; s < shape_count; ++s) {
+  for (std::size_t s = 0; s < shape_count; ++s)
     out.push_back(number_field(array_field(value, name, shape_count)[s], name + "[" + std::to_string(s) + "]", 0,
                                HUGE_VAL));
-    sum += out.back();
+  try {
+    validate_weights(out, shape_count);
+  } catch (const Invalid_input& e) {
+    throw Bad_request(name + ": " + e.reason());
   }
-  if (!(sum > 0) || !std::isfinite(sum)) throw Bad_request(name + ": the weights must have a positive, finite sum");
   return out;
 }
 

@@ -771,7 +771,7 @@ TEST(Blender, RefusesInvalidWeights) {
     blender.blend({0, 0});
     ADD_FAILURE();
   } catch (const Invalid_input& e) {
-    EXPECT_NE(e.reason().find("positive finite sum"), std::string::npos) << e.what();
+    EXPECT_EQ(e.reason(), "the weights are all zero");
   }
 
   const Triangle_weights good = Triangle_weights::uniform(h, {1, 1}, 0.5);

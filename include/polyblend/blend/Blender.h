@@ -37,6 +37,11 @@ struct Triangle_weights {
                                   double scaling = 0.0);
 };
 
+/// Throws Invalid_input unless `weights` are `shape_count` finite,
+/// non-negative weights with a positive finite sum: the rule of every blend
+/// (its `shape()` is the offending weight's).
+void validate_weights(const std::vector<double>& weights, std::size_t shape_count);
+
 /// One triangle as the reconstruction placed it (see Blend_trace).
 struct Placed_triangle {
   std::size_t triangle = 0;  ///< topology triangle index

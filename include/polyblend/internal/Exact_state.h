@@ -130,10 +130,7 @@ class Exact_state {
     const Vertex_id m = static_cast<Vertex_id>(ring_.capacity() - 1);
     const Vertex_id a = ring_.prev(m), b = ring_.next(m);
     for (Shape& shape : shapes_) {
-      shape.vertex_index.erase(m);
-      shape.edge_index.erase(m);
-      shape.edge_index.erase(a);
-      shape.edge_index.insert(a, shape.boxes[a] + shape.boxes[b]);
+      join_edges_around(shape, a, m, b);
       shape.points.pop_back();
       shape.boxes.pop_back();
     }
@@ -143,12 +140,7 @@ class Exact_state {
   /// Removes alive vertex v from every shape; no test is made here.
   void erase(Vertex_id v) {
     const Vertex_id u = ring_.prev(v), w = ring_.next(v);
-    for (Shape& shape : shapes_) {
-      shape.vertex_index.erase(v);
-      shape.edge_index.erase(v);
-      shape.edge_index.erase(u);
-      shape.edge_index.insert(u, shape.boxes[u] + shape.boxes[w]);
-    }
+    for (Shape& shape : shapes_) join_edges_around(shape, u, v, w);
     ring_.erase(v);
     // Keeps the cells about as many as the alive vertices, so that the late,
     // large triangles do not scan a grid made for the input's density.
@@ -190,6 +182,15 @@ class Exact_state {
     const CGAL::Orientation o = orientation(apex, a, b);
     const CGAL::Orientation sa = orientation(apex, a, x), sb = orientation(apex, b, x);
     return (sa == o || sa == CGAL::COLLINEAR) && (sb == CGAL::opposite(o) || sb == CGAL::COLLINEAR);
+  }
+
+  // Takes vertex `gone` between a and b out of a shape's indexes: its edge
+  // and a's go, the edge a -> b comes.
+  static void join_edges_around(Shape& shape, Vertex_id a, Vertex_id gone, Vertex_id b) {
+    shape.vertex_index.erase(gone);
+    shape.edge_index.erase(gone);
+    shape.edge_index.erase(a);
+    shape.edge_index.insert(a, shape.boxes[a] + shape.boxes[b]);
   }
 
   void rebuild_indices() {

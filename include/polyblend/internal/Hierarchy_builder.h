@@ -10,9 +10,11 @@
 
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/base/shape_measures.h>
 #include <polyblend/internal/Exact_state.h>
 
 #include <CGAL/number_utils.h>
+#include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +43,11 @@ class Hierarchy_builder {
         folded_angle_sum_(n_, 0.0),
         threshold_(n_, 0.0) {
     for (std::size_t s = 0; s < n_; ++s) {
-      shape_orientation_.push_back(signed_area(state_.points(s)) > 0 ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE);
-      area_[s] = std::abs(signed_area(state_.points(s)));
+      const std::vector<Point_2>& points = state_.points(s);
+      shape_orientation_.push_back(CGAL::orientation_2(points.begin(), points.end(), state_.traits().kernel()));
+      Polygon_2d rounded;
+      for (const Point_2& p : points) rounded.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+      area_[s] = std::abs(polyblend::signed_area(rounded));  // the selection's scale: doubles do
     }
     d_max_ = std::max(0.0, options_.d_max.value_or(0.0));
     statistics_.d_max = options_.size_restriction ? d_max_ : 0.0;
@@ -80,11 +85,6 @@ class Hierarchy_builder {
     }
   };
 
-  static double signed_area(const std::vector<Point_2>& pts) {
-    double twice = 0;
-    for (std::size_t i = 0, n = pts.size(); i < n; ++i) twice += cross(pts[i], pts[(i + 1) % n]);
-    return twice / 2;
-  }
   static double cross(const Point_2& p, const Point_2& q) {
     return CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(p.y()) * CGAL::to_double(q.x());
   }
