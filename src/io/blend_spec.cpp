@@ -30,26 +30,16 @@ constexpr int format_version = 1;
 
 // ---- JSON paths ---------------------------------------------------------------
 
-// `path.name`, or `path["name"]` when the name is not a plain identifier
-// (group names are free text).
-std::string member(const std::string& path, const std::string& name) {
-  const bool plain = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
-                     std::all_of(name.begin(), name.end(),
-                                 [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-  if (!plain) return path + "[" + Json(name).dump() + "]";
-  return path.empty() ? name : path + "." + name;
-}
-
-std::string element(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+using internal::json_element;
+using internal::json_member;
 
 // The path of a violation's item within the list at `path`.
 std::string item_path(const std::string& path, const Rule_violation& v) {
-  return v.item == Rule_violation::npos ? path : element(path, v.item);
+  return v.item == Rule_violation::npos ? path : json_element(path, v.item);
 }
 
 [[noreturn]] void spec_error(const std::string& source, const std::string& path, const std::string& what) {
-  throw File_error((source.empty() ? std::string("blend spec") : source) + ": " + (path.empty() ? "" : path + ": ") +
-                   what);
+  internal::Json_reader(source, "blend spec").fail(path, what);
 }
 
 std::string json_string(const std::string& text) { return Json(text).dump(); }
@@ -63,7 +53,7 @@ bool is_colour(const std::string& c) {
 
 void check_names(const Blend_spec& spec) {
   for (std::size_t g = 0; g < spec.groups.size(); ++g) {
-    const std::string path = member(element("groups", g), "name");
+    const std::string path = json_member(json_element("groups", g), "name");
     if (spec.groups[g].name.empty()) spec_error(spec.source, path, "the name is empty");
     for (std::size_t h = 0; h < g; ++h)
       if (spec.groups[h].name == spec.groups[g].name)
@@ -80,7 +70,7 @@ void check_weight_list(const std::string& source, const std::string& path, const
 }
 
 void check_group_weights(const Blend_spec& spec, const Blend_spec_group& group, std::size_t shape_count) {
-  const std::string path = member("weights", group.name);
+  const std::string path = json_member("weights", group.name);
   if (group.weights.empty() && group.keyframes.empty())
     spec_error(spec.source, "weights", "no weights for group " + json_string(group.name));
   if (!group.weights.empty() && !group.keyframes.empty())
@@ -91,10 +81,10 @@ void check_group_weights(const Blend_spec& spec, const Blend_spec_group& group, 
   }
   if (auto v = internal::check_key_times(group.keyframes)) {
     const std::string at = item_path(path, *v);
-    spec_error(spec.source, v->item == Rule_violation::npos ? at : member(at, "t"), v->reason);
+    spec_error(spec.source, v->item == Rule_violation::npos ? at : json_member(at, "t"), v->reason);
   }
   for (std::size_t k = 0; k < group.keyframes.size(); ++k)
-    check_weight_list(spec.source, member(element(path, k), "weights"), group.keyframes[k].weights, shape_count);
+    check_weight_list(spec.source, json_member(json_element(path, k), "weights"), group.keyframes[k].weights, shape_count);
 }
 
 void check_partition(const Blend_spec& spec, std::size_t vertex_count) {
@@ -103,18 +93,16 @@ void check_partition(const Blend_spec& spec, std::size_t vertex_count) {
   const auto v = internal::check_partition(vertex_groups(spec), vertex_count, names);
   if (!v) return;
   const std::string ranges =
-      v->group == Rule_violation::npos ? "groups" : member(element("groups", v->group), "ranges");
+      v->group == Rule_violation::npos ? "groups" : json_member(json_element("groups", v->group), "ranges");
   spec_error(spec.source, item_path(ranges, *v), v->reason);
 }
 
 // ---- reading ------------------------------------------------------------------
 
 // Typed access to the JSON tree; every refusal names the field's path.
-class Reader {
+class Reader : public internal::Json_reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const { spec_error(source_, path, what); }
+  explicit Reader(std::string source) : Json_reader(source, "blend spec"), source_(std::move(source)) {}
 
   // An object whose fields are all among `known`.
   const Json& object(const Json& value, const std::string& path, std::initializer_list<const char*> known) const {
@@ -123,19 +111,9 @@ class Reader {
       if (std::none_of(known.begin(), known.end(), [&](const char* k) { return field.key() == k; })) {
         std::string list;
         for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(member(path, field.key()), "unknown field (the fields here are " + list + ")");
+        fail(json_member(path, field.key()), "unknown field (the fields here are " + list + ")");
       }
     return value;
-  }
-
-  const Json* optional(const Json& object, const char* name) const {
-    const auto it = object.find(name);
-    return it == object.end() ? nullptr : &*it;
-  }
-
-  const Json& required(const Json& object, const std::string& path, const char* name) const {
-    if (const Json* v = optional(object, name)) return *v;
-    fail(member(path, name), "missing field");
   }
 
   const Json& array(const Json& value, const std::string& path, const char* of) const {
@@ -151,7 +129,7 @@ class Reader {
   std::vector<double> numbers(const Json& value, const std::string& path) const {
     std::vector<double> out;
     for (std::size_t i = 0; i < array(value, path, "numbers").size(); ++i)
-      out.push_back(number(value[i], element(path, i)));
+      out.push_back(number(value[i], json_element(path, i)));
     return out;
   }
 
@@ -199,7 +177,7 @@ std::vector<std::string> read_shapes(const Reader& r, const Json& root) {
   const Json& shapes = r.array(r.required(root, "", "shapes"), "shapes", "file names");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const std::string path = element("shapes", i);
+    const std::string path = json_element("shapes", i);
     out.push_back(r.resolved(r.text(shapes[i], path)));
     if (!fs::exists(out.back())) r.fail(path, "file " + json_string(out.back()) + " does not exist");
   }
@@ -209,26 +187,26 @@ std::vector<std::string> read_shapes(const Reader& r, const Json& root) {
 Blend_spec_group read_group(const Reader& r, const Json& value, const std::string& path) {
   const Json& g = r.object(value, path, {"name", "ranges", "colour", "scaling"});
   Blend_spec_group group;
-  group.name = r.text(r.required(g, path, "name"), member(path, "name"));
-  const std::string ranges_path = member(path, "ranges");
+  group.name = r.text(r.required(g, path, "name"), json_member(path, "name"));
+  const std::string ranges_path = json_member(path, "ranges");
   const Json& ranges = r.array(r.required(g, path, "ranges"), ranges_path, "ranges [first, last]");
   for (std::size_t i = 0; i < ranges.size(); ++i) {
-    const std::string range_path = element(ranges_path, i);
+    const std::string range_path = json_element(ranges_path, i);
     if (!ranges[i].is_array() || ranges[i].size() != 2) r.fail(range_path, "expected a range [first, last]");
     group.ranges.push_back(
-        {r.vertex(ranges[i][0], element(range_path, 0)), r.vertex(ranges[i][1], element(range_path, 1))});
+        {r.vertex(ranges[i][0], json_element(range_path, 0)), r.vertex(ranges[i][1], json_element(range_path, 1))});
   }
-  if (const Json* c = r.optional(g, "colour")) group.colour = r.text(*c, member(path, "colour"));
-  if (const Json* s = r.optional(g, "scaling")) group.scaling = r.boolean(*s, member(path, "scaling"));
+  if (const Json* c = r.optional(g, "colour")) group.colour = r.text(*c, json_member(path, "colour"));
+  if (const Json* s = r.optional(g, "scaling")) group.scaling = r.boolean(*s, json_member(path, "scaling"));
   return group;
 }
 
 void read_keyframes(const Reader& r, const Json& keys, const std::string& path, Blend_spec_group& group) {
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    const std::string key_path = element(path, k);
+    const std::string key_path = json_element(path, k);
     const Json& key = r.object(keys[k], key_path, {"t", "weights"});
-    group.keyframes.push_back({r.number(r.required(key, key_path, "t"), member(key_path, "t")),
-                               r.numbers(r.required(key, key_path, "weights"), member(key_path, "weights"))});
+    group.keyframes.push_back({r.number(r.required(key, key_path, "t"), json_member(key_path, "t")),
+                               r.numbers(r.required(key, key_path, "weights"), json_member(key_path, "weights"))});
   }
 }
 
@@ -237,7 +215,7 @@ void read_weights(const Reader& r, const Json& root, Blend_spec& spec) {
   const Json& weights = r.required(root, "", "weights");
   if (!weights.is_object()) r.fail("weights", "expected an object: group name -> weights or keyframes");
   for (const auto& entry : weights.items()) {
-    const std::string path = member("weights", entry.key());
+    const std::string path = json_member("weights", entry.key());
     const auto group = std::find_if(spec.groups.begin(), spec.groups.end(),
                                     [&](const Blend_spec_group& g) { return g.name == entry.key(); });
     if (group == spec.groups.end()) r.fail(path, "unknown group " + json_string(entry.key()));
@@ -271,7 +249,7 @@ std::size_t read_vertex_count(const Reader& r, const std::vector<std::string>& s
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const std::size_t n = read_shape_file(shapes[i]).size();
     if (i > 0 && n != count)
-      r.fail(element("shapes", i), json_string(shapes[i]) + " has " + std::to_string(n) + " vertices, shapes[0] has " +
+      r.fail(json_element("shapes", i), json_string(shapes[i]) + " has " + std::to_string(n) + " vertices, shapes[0] has " +
                                        std::to_string(count));
     count = n;
   }
@@ -316,7 +294,7 @@ Blend_spec read_blend_spec(std::istream& in, const std::string& source) {
   spec.source = source;
   spec.shapes = read_shapes(r, root);
   const Json& groups = r.array(r.required(root, "", "groups"), "groups", "groups");
-  for (std::size_t g = 0; g < groups.size(); ++g) spec.groups.push_back(read_group(r, groups[g], element("groups", g)));
+  for (std::size_t g = 0; g < groups.size(); ++g) spec.groups.push_back(read_group(r, groups[g], json_element("groups", g)));
   check_names(spec);
   read_weights(r, root, spec);
   read_parameters(r, root, spec);
@@ -339,7 +317,7 @@ void validate_against(const Blend_spec& spec, std::size_t vertex_count, std::siz
   check_names(spec);
   for (std::size_t g = 0; g < spec.groups.size(); ++g)
     if (!spec.groups[g].colour.empty() && !is_colour(spec.groups[g].colour))
-      spec_error(spec.source, member(element("groups", g), "colour"),
+      spec_error(spec.source, json_member(json_element("groups", g), "colour"),
                  "expected a colour \"#rrggbb\", found " + json_string(spec.groups[g].colour));
   check_partition(spec, vertex_count);
   for (const Blend_spec_group& g : spec.groups) check_group_weights(spec, g, shape_count);

@@ -52,19 +52,12 @@ void write_array(std::ostream& out, const char* name, const std::vector<Json>& i
 
 // ----- reading -----------------------------------------------------------
 
-class Reader {
+class Reader : public internal::Json_reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw File_error(source_ + ": " + (path.empty() ? "" : path + ": ") + what);
-  }
+  explicit Reader(std::string source) : Json_reader(std::move(source), "hierarchy JSON") {}
 
   const Json& field(const Json& object, const std::string& path, const char* name) const {
-    if (!object.is_object()) fail(path, "expected an object");
-    const auto it = object.find(name);
-    if (it == object.end()) fail(join(path, name), "missing field");
-    return *it;
+    return required(object, path, name);
   }
 
   std::size_t index(const Json& value, const std::string& path, std::size_t limit, const char* what) const {
@@ -148,12 +141,8 @@ class Reader {
     return std::ldexp(q.convert_to<double>(), static_cast<int>(-scale));
   }
 
-  static std::string join(const std::string& path, const std::string& name) { return path.empty() ? name : path + "." + name; }
-  static std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+  static std::string at(const std::string& path, std::size_t i) { return internal::json_element(path, i); }
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-
- private:
-  std::string source_;
 };
 
 std::vector<Hierarchy_event> read_events(const Reader& r, const Json& root, std::size_t vertex_count) {

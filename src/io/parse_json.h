@@ -1,5 +1,6 @@
-// Parsing a whole JSON file for the readers of hierarchies and specs
-// (private to the library: nlohmann-json is not part of its interface).
+// Parsing a whole JSON file for the readers of hierarchies and specs, and
+// what those readers share (private to the library: nlohmann-json is not
+// part of its interface).
 #ifndef POLYBLEND_SRC_IO_PARSE_JSON_H
 #define POLYBLEND_SRC_IO_PARSE_JSON_H
 
@@ -9,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <istream>
 #include <string>
 #include <vector>
@@ -63,6 +66,51 @@ inline nlohmann::ordered_json parse_json(std::istream& in, const std::string& so
     throw File_error(name + ": a number is beyond the range of doubles (" + e.what() + ")");
   }
 }
+
+/// `path.name`, or `path["name"]` when the name is not a plain identifier
+/// (a spec's group names are free text).
+inline std::string json_member(const std::string& path, const std::string& name) {
+  const bool plain = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+                     std::all_of(name.begin(), name.end(),
+                                 [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  if (!plain) return path + "[" + nlohmann::json(name).dump() + "]";
+  return path.empty() ? name : path + "." + name;
+}
+
+/// `path[i]`.
+inline std::string json_element(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+/// What the readers of hierarchy JSON and of blend specs share: refusals
+/// that name the source and the field's path, and the fields of objects.
+class Json_reader {
+ public:
+  using Json = nlohmann::ordered_json;
+
+  /// `source` names the text in refusals; `fallback` when it is empty.
+  Json_reader(std::string source, const char* fallback) : source_(source.empty() ? fallback : std::move(source)) {}
+
+  /// Throws File_error "source: path: what".
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw File_error(source_ + ": " + (path.empty() ? "" : path + ": ") + what);
+  }
+
+  /// The field `name` of an object, or null.
+  const Json* optional(const Json& object, const char* name) const {
+    const auto it = object.find(name);
+    return it == object.end() ? nullptr : &*it;
+  }
+
+  /// The field `name` of the object at `path`; refused when `object` is no
+  /// object or has no such field.
+  const Json& required(const Json& object, const std::string& path, const char* name) const {
+    if (!object.is_object()) fail(path, "expected an object");
+    if (const Json* v = optional(object, name)) return *v;
+    fail(json_member(path, name), "missing field");
+  }
+
+ private:
+  std::string source_;
+};
 
 }  // namespace polyblend::internal
 
