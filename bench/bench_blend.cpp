@@ -10,9 +10,9 @@
 //   void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   } }
 //   benchmark::RegisterBenchmark("blend/<set>", polyblend::bench::blend_frame, std::cref(h));
+#include <polyblend/base/check_simple.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
-#include <polyblend/base/check_simple.h>
 
 #include <benchmark/benchmark.h>
 

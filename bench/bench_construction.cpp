@@ -1,9 +1,9 @@
 // Construction benchmarks on outlines of one corpus set (Italy, Greece and
 // Japan, resampled by arc length to N): simultaneous removal down to the root triangle against CGAL's
 // own polyline simplifier, and the growth of a 3-shape construction with N.
+#include <polyblend/correspondence/resample.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/correspondence/resample.h>
 
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polyline_simplification_2/simplify.h>

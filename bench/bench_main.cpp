@@ -55,13 +55,15 @@ void register_corpus_benchmarks() {
   static std::vector<std::unique_ptr<Numeric_hierarchy>> hierarchies;
   static std::vector<std::unique_ptr<Shapes>> inputs;
   std::vector<std::filesystem::path> sets;
-  for (const auto& entry : std::filesystem::directory_iterator(POLYBLEND_BENCH_DATA_DIR "/sets")) sets.push_back(entry.path());
+  for (const auto& entry : std::filesystem::directory_iterator(POLYBLEND_BENCH_DATA_DIR "/sets"))
+    sets.push_back(entry.path());
   std::sort(sets.begin(), sets.end());
   for (const auto& dir : sets) {
     const std::string name = dir.filename().string();
     inputs.push_back(std::make_unique<Shapes>(load_set(dir)));
     const Shapes& shapes = *inputs.back();
-    hierarchies.push_back(std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes))));
+    hierarchies.push_back(
+        std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes))));
     const Numeric_hierarchy& h = *hierarchies.back();
     // The paper's greedy schedule: the baseline of the default rounds.
     Compatible_hierarchy_options greedy;
@@ -73,7 +75,8 @@ void register_corpus_benchmarks() {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_construct_plain/" + name).c_str(), construct, std::cref(shapes), false)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_blend_paper/" + name).c_str(), blend_frame_paper, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_blend_greedy_hierarchy/" + name).c_str(), blend_frame, std::cref(greedy_h))

@@ -3,10 +3,10 @@
 // Resamples the outlines of the set to N corresponding vertices, builds their
 // compatible hierarchies with the default settings and verifies them, then
 // prints the counts, the times and the peak resident set size.
-#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
-#include <polyblend/io/poly.h>
 #include <polyblend/correspondence/resample.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
+#include <polyblend/io/poly.h>
 
 #include <sys/resource.h>
 

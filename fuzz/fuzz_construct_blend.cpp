@@ -11,8 +11,8 @@
 // and any crash.
 #include "fuzz_input.h"
 
-#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
+#include <polyblend/handover.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 

@@ -4,8 +4,8 @@
 #include "fuzz_input.h"
 
 #include <polyblend/handover.h>
-#include <polyblend/io/hierarchy_json.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
+#include <polyblend/io/hierarchy_json.h>
 
 namespace {
 

@@ -53,10 +53,10 @@ void refusals_are_fine(Body body) {
 #ifdef POLYBLEND_FUZZ_REPLAY
 #define POLYBLEND_FUZZ_TARGET(name)
 #else
-#define POLYBLEND_FUZZ_TARGET(name)                                                     \
+#define POLYBLEND_FUZZ_TARGET(name)                                                   \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
-    polyblend_fuzz::name(data, size);                                                   \
-    return 0;                                                                           \
+    polyblend_fuzz::name(data, size);                                                 \
+    return 0;                                                                         \
   }
 #endif
 

@@ -10,7 +10,8 @@ void polyblend_fuzz::poly_reader(const std::uint8_t* data, std::size_t size) {
     const polyblend::Polygon_2d polygon = polyblend::read_poly(in, "fuzz.poly");
     std::stringstream text;
     polyblend::write_poly(text, polygon);
-    if (polyblend::read_poly(text, "written.poly") != polygon) violated("a polygon read does not write and read back the same");
+    if (polyblend::read_poly(text, "written.poly") != polygon)
+      violated("a polygon read does not write and read back the same");
   });
 }
 

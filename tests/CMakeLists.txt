@@ -58,6 +58,14 @@ if(TARGET doc AND NOT POLYBLEND_SANITIZE)
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DFAIL_ON_WARNINGS=ON -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
 endif()
 
+# Every C++ file is laid out as .clang-format says.
+find_program(POLYBLEND_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(POLYBLEND_CLANG_FORMAT)
+  add_test(NAME layout_is_clang_formatted
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${POLYBLEND_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+endif()
+
 # polyblend view: the server's API in-process, then the page in a real browser.
 polyblend_test(test_view_server cli/test_view_server.cpp)
 target_link_libraries(test_view_server PRIVATE polyblend_cli_support PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

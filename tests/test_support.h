@@ -26,7 +26,8 @@ inline std::string data_dir() { return POLYBLEND_TEST_DATA_DIR; }
 /// The corresponded sets of the corpus, by directory name.
 inline std::vector<std::string> corpus_sets() {
   std::vector<std::string> out;
-  for (const auto& entry : std::filesystem::directory_iterator(data_dir() + "/sets")) out.push_back(entry.path().filename());
+  for (const auto& entry : std::filesystem::directory_iterator(data_dir() + "/sets"))
+    out.push_back(entry.path().filename());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -88,7 +89,9 @@ std::vector<typename K::Point_2> random_polygon(std::size_t n, CGAL::Random& ran
     std::vector<Point_2> polygon;
     if (grid) {
       const double cx = grid / 2.0 + 0.25, cy = grid / 2.0 + 0.125;
-      auto angle = [&](const Point_2& p) { return std::atan2(CGAL::to_double(p.y()) - cy, CGAL::to_double(p.x()) - cx); };
+      auto angle = [&](const Point_2& p) {
+        return std::atan2(CGAL::to_double(p.y()) - cy, CGAL::to_double(p.x()) - cx);
+      };
       std::sort(points.begin(), points.end(), [&](const Point_2& a, const Point_2& b) { return angle(a) < angle(b); });
       polygon = points;
     } else {

@@ -9,8 +9,9 @@ sudo_if_needed apt-get install -y -qq --no-install-recommends \
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev \
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev pkg-config \
   doxygen libcpp-httplib-dev chromium
-# clang with its sanitizer and libFuzzer runtimes, for tools/sanitizer-checks.sh.
-sudo_if_needed apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
+# clang with its sanitizer and libFuzzer runtimes, for tools/sanitizer-checks.sh;
+# clang-format for the layout check of the tests.
+sudo_if_needed apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev clang-format
 # The aarch64 compile check of the numeric sources (tools/portable-lanes-check.sh).
 sudo_if_needed apt-get install -y -qq --no-install-recommends g++-aarch64-linux-gnu
 # The browser test of `polyblend view`: Node.js and Playwright's library

@@ -46,8 +46,8 @@ class Replay {
     if (!ring_.contains(e.after))
       throw Topology_error(index, "insertion after vertex " + id_text(e.after) + ", which is not alive");
     if (ring_.next(e.after) != e.before)
-      throw Topology_error(index, "vertices " + id_text(e.after) + " and " + id_text(e.before) +
-                                      " are not consecutive alive vertices");
+      throw Topology_error(
+          index, "vertices " + id_text(e.after) + " and " + id_text(e.before) + " are not consecutive alive vertices");
     if (e.level < last_level_ || e.level > last_level_ + 1)
       throw Topology_error(index, "insertion level " + std::to_string(e.level) + " out of order after level " +
                                       std::to_string(last_level_));
@@ -66,8 +66,8 @@ class Replay {
                                       std::to_string(last_level_) + " (levels start at 1 and grow by 1)");
     for (int level : pending_levels_)
       if (level != e.level)
-        throw Topology_error(index, "an insertion of level " + std::to_string(level) +
-                                        " precedes a removal of level " + std::to_string(e.level));
+        throw Topology_error(index, "an insertion of level " + std::to_string(level) + " precedes a removal of level " +
+                                        std::to_string(e.level));
     pending_inserts_.clear();
     pending_levels_.clear();
     if (e.level != last_level_) touched_.clear();

@@ -15,8 +15,9 @@ void Simplicity_sweep::sweep(const Point_2d* p, std::size_t n, Found&& found) {
     edges_[i] = {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y),
                  static_cast<std::uint32_t>(i)};
   }
-  std::sort(edges_.begin(), edges_.end(),
-            [](const Edge& a, const Edge& b) { return a.x_min < b.x_min || (a.x_min == b.x_min && a.index < b.index); });
+  std::sort(edges_.begin(), edges_.end(), [](const Edge& a, const Edge& b) {
+    return a.x_min < b.x_min || (a.x_min == b.x_min && a.index < b.index);
+  });
   active_.clear();
   for (const Edge& e : edges_) {
     // Edges whose x range ended before this one starts meet no later edge.
@@ -25,8 +26,7 @@ void Simplicity_sweep::sweep(const Point_2d* p, std::size_t n, Found&& found) {
     for (const Edge& a : active_) {
       if (a.y_max < e.y_min || e.y_max < a.y_min) continue;
       const std::size_t i = std::min(a.index, e.index), j = std::max(a.index, e.index);
-      if (polygon_edges_meet(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n], i + 1 == j, (j + 1) % n == i) &&
-          found(i, j))
+      if (polygon_edges_meet(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n], i + 1 == j, (j + 1) % n == i) && found(i, j))
         return;
     }
     active_.push_back(e);

@@ -89,8 +89,8 @@ int exact_orientation(const Point_2d& a, const Point_2d& b, const Point_2d& c) {
   }
   using boost::multiprecision::cpp_int;
   const cpp_int ax = scaled_integer(a.x), ay = scaled_integer(a.y);
-  const cpp_int det = (scaled_integer(b.x) - ax) * (scaled_integer(c.y) - ay) -
-                      (scaled_integer(b.y) - ay) * (scaled_integer(c.x) - ax);
+  const cpp_int det =
+      (scaled_integer(b.x) - ax) * (scaled_integer(c.y) - ay) - (scaled_integer(b.y) - ay) * (scaled_integer(c.x) - ax);
   return det.sign();
 }
 

@@ -1,10 +1,10 @@
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
 #include "blend/Blender_engine.h"
-#include <polyblend/base/numbers.h>
-#include <polyblend/base/Invalid_input.h>
 #include "blend/blend_triangle.h"
 #include "blend/weight_rules.h"
-#include <polyblend/base/shape_measures.h>
 
 #include "Lanes.h"
 
@@ -116,11 +116,16 @@ double edge_length(Lanes a, Lanes b) {
 template <class Run>
 void with_shape_count(std::size_t n, Run&& run) {
   switch (n) {
-    case 2: return run(std::integral_constant<std::size_t, 2>());
-    case 3: return run(std::integral_constant<std::size_t, 3>());
-    case 4: return run(std::integral_constant<std::size_t, 4>());
-    case 5: return run(std::integral_constant<std::size_t, 5>());
-    default: return run(n);
+    case 2:
+      return run(std::integral_constant<std::size_t, 2>());
+    case 3:
+      return run(std::integral_constant<std::size_t, 3>());
+    case 4:
+      return run(std::integral_constant<std::size_t, 4>());
+    case 5:
+      return run(std::integral_constant<std::size_t, 5>());
+    default:
+      return run(n);
   }
 }
 
@@ -135,7 +140,8 @@ Triangle_weights Triangle_weights::uniform(const Numeric_hierarchy& h, const std
   checked_weight_sum(weights, h.shape_count());
   Triangle_weights out;
   out.shape.reserve(h.triangle_count() * weights.size());
-  for (std::size_t t = 0; t < h.triangle_count(); ++t) out.shape.insert(out.shape.end(), weights.begin(), weights.end());
+  for (std::size_t t = 0; t < h.triangle_count(); ++t)
+    out.shape.insert(out.shape.end(), weights.begin(), weights.end());
   out.scaling.assign(h.triangle_count(), scaling);
   return out;
 }
@@ -163,12 +169,12 @@ Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender
   if (options.placement != Placement::paper || options.repair) {
     const Numeric_hierarchy& h = hierarchy;
     vertex_slot_.assign(h.topology().vertex_count(), 0);
-    for (std::size_t k = 0; k < h.triangle_count(); ++k) vertex_slot_[layout_.detail[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < h.triangle_count(); ++k)
+      vertex_slot_[layout_.detail[k]] = static_cast<std::uint32_t>(k);
     shape_share_.resize(h.shape_count());
     linear_.resize(h.topology().vertex_count());
   }
 }
-
 
 // Levels are contiguous runs of slots, so the averaging of each level can be
 // decided per use: a base vertex used m times in its level collects its
@@ -182,8 +188,11 @@ void Blender_engine::plan_steps() {
   // A padding slot pairs an odd last slot: it is blended and turned, never placed.
   steps_.assign(direction_.size() - 1, {0, 0, 0, x_axis, {}});
   for (std::size_t k = 0; k < count; ++k)
-    steps_[k] = {at(layout_.base_start[k]), at(layout_.base_end[k]), at(layout_.detail[k]),
-                 k == 0 ? x_axis : static_cast<std::uint32_t>(layout_.parent_slot[k]), {}};
+    steps_[k] = {at(layout_.base_start[k]),
+                 at(layout_.base_end[k]),
+                 at(layout_.detail[k]),
+                 k == 0 ? x_axis : static_cast<std::uint32_t>(layout_.parent_slot[k]),
+                 {}};
   std::vector<unsigned> uses(vertices, 0), seen(vertices, 0);
   for (int level = h.level_count() - 1; level >= 1; --level) {
     const std::size_t first = layout_.level_first_slot[level], last = layout_.level_first_slot[level - 1];
@@ -301,18 +310,18 @@ void Blender_engine::blend_pairs(const Frame_weights& f, Count n, std::size_t fi
     const std::size_t k = first + i, p = k / 2;
     const internal::Slot_pair* data = pairs + p * n;
     const double* w = f.shape + 2 * p * f.pair_stride;
-    const Lanes ref_angle = f.heaviest != npos
-                                ? Lanes::load(data[f.heaviest].angle)
-                                : Lanes(data[internal::heaviest_shape(n, w, 2)].angle[0],
-                                        data[internal::heaviest_shape(n, w + 1, 2)].angle[1]);
+    const Lanes ref_angle = f.heaviest != npos ? Lanes::load(data[f.heaviest].angle)
+                                               : Lanes(data[internal::heaviest_shape(n, w, 2)].angle[0],
+                                                       data[internal::heaviest_shape(n, w + 1, 2)].angle[1]);
     const auto blend = [&](auto wrap) {
       constexpr bool wrapped = decltype(wrap)::value;
       if constexpr (kind == Triangle_blend::paper) {
         const auto sample = [&](std::size_t s) {
           const internal::Slot_pair& d = data[s];
           return internal::Shape_sample<Lanes, internal::Lane_mask>{
-              Lanes::load(w + 2 * s),   internal::Lane_mask::load(d.left), Lanes::load(d.at_apex),
-              Lanes::load(d.at_start), Lanes::load(d.at_end),              Lanes::load(d.angle)};
+              Lanes::load(w + 2 * s), internal::Lane_mask::load(d.left),
+              Lanes::load(d.at_apex), Lanes::load(d.at_start),
+              Lanes::load(d.at_end),  Lanes::load(d.angle)};
         };
         return internal::blend_samples<wrapped>(n, sample, ref_angle);
       } else {
@@ -324,8 +333,7 @@ void Blender_engine::blend_pairs(const Frame_weights& f, Count n, std::size_t fi
         return internal::blend_frame_samples<wrapped>(n, sample, ref_angle);
       }
     };
-    const internal::Blended<Lanes> b = layout_.close_angles[p] ? blend(std::false_type())
-                                                                     : blend(std::true_type());
+    const internal::Blended<Lanes> b = layout_.close_angles[p] ? blend(std::false_type()) : blend(std::true_type());
     b.shape.base.store(&base_[i]);
     b.shape.apex.x.store(&apex_x_[i]);
     b.shape.apex.y.store(&apex_y_[i]);
@@ -361,8 +369,13 @@ void Blender_engine::place_root(const Frame_weights& f, Blend_trace* trace) {
   end.store(&state_[step.end]);
   apex.store(&state_[step.detail]);
   if (trace)
-    trace->triangles.push_back({layout_.order[0], h.level_count(), {{start.point(), end.point()}},
-                                {{start.point(), end.point()}}, apex.point(), base_[0], 1.0});
+    trace->triangles.push_back({layout_.order[0],
+                                h.level_count(),
+                                {{start.point(), end.point()}},
+                                {{start.point(), end.point()}},
+                                apex.point(),
+                                base_[0],
+                                1.0});
 }
 
 // The slots [first + lo, first + hi) of a block, in placement order
@@ -372,7 +385,7 @@ void Blender_engine::place_root(const Frame_weights& f, Blend_trace* trace) {
 // adjacent), so they are written at once.
 template <bool traced, bool scaled, bool in_slot_order>
 void Blender_engine::place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
-                          Blend_trace* trace) {
+                                 Blend_trace* trace) {
   // Local copies: the stores could otherwise alias the members.
   double* const state = state_.data();
   const double* const scales = scales_.data();
@@ -412,8 +425,12 @@ void Blender_engine::place_block(const Frame_weights& f, std::size_t first, std:
     if constexpr (traced) {
       const Numeric_hierarchy& h = hierarchy_;
       const std::size_t t = layout_.order[first + i];
-      trace->triangles.push_back({t, h.topology().triangles()[t].level, {{e0.point(), e1.point()}},
-                                  {{(mid - half).point(), (mid + half).point()}}, (mid + apex).point(), base[i],
+      trace->triangles.push_back({t,
+                                  h.topology().triangles()[t].level,
+                                  {{e0.point(), e1.point()}},
+                                  {{(mid - half).point(), (mid + half).point()}},
+                                  (mid + apex).point(),
+                                  base[i],
                                   alpha});
     }
   }
@@ -421,7 +438,7 @@ void Blender_engine::place_block(const Frame_weights& f, std::size_t first, std:
 
 template <bool traced, bool in_slot_order>
 void Blender_engine::place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi,
-                          Blend_trace* trace) {
+                                 Blend_trace* trace) {
   if (f.scaling)
     place_block<traced, true, in_slot_order>(f, first, lo, hi, trace);
   else
@@ -723,7 +740,8 @@ std::vector<double> morph_through_shapes(std::size_t shapes, std::size_t frame, 
   if (shapes == 0 || frames < 2 || frame >= frames)
     throw Invalid_input(npos, npos,
                         "a morph through " + std::to_string(shapes) + " shapes has no frame " + std::to_string(frame) +
-                            " of " + std::to_string(frames) + " (it needs a shape, 2 frames or more, and frame < frames)");
+                            " of " + std::to_string(frames) +
+                            " (it needs a shape, 2 frames or more, and frame < frames)");
   return weights_along_shapes(
       shapes, static_cast<double>(frame) * static_cast<double>(shapes - 1) / static_cast<double>(frames - 1));
 }

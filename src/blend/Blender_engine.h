@@ -101,14 +101,14 @@ class Blender_engine {
   Repair_report report_;
   Simplicity_sweep sweep_;
   std::vector<Point_2d> level_points_;  // a level polygon for the sweep
-  std::vector<Step> steps_;  // per slot, a padding slot included
+  std::vector<Step> steps_;             // per slot, a padding slot included
   // Per vertex id: the slot of the triangle whose weights its linear blend
   // takes, the one that places it (the root's for the root's base).
   std::vector<std::uint32_t> vertex_slot_;
   std::vector<double> shape_share_;  // per shape, its weight summed over the placed vertices
   std::vector<Point_2d> linear_;     // per vertex id, its linear blend in the frame
-  std::vector<double> unplaced_;  // a repaired frame's state_ before its placement
-  std::vector<double> unrepaired_;  // with repair on, the plain reconstruction before its placement
+  std::vector<double> unplaced_;     // a repaired frame's state_ before its placement
+  std::vector<double> unrepaired_;   // with repair on, the plain reconstruction before its placement
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
   // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,

@@ -127,14 +127,30 @@ inline Lane_mask compare(Lanes a, Lanes b, Op op) {
   return {{op(a[0], b[0]), op(a[1], b[1])}};
 }
 
-inline Lanes operator+(Lanes a, Lanes b) { return lanewise(a, b, [](double x, double y) { return x + y; }); }
-inline Lanes operator-(Lanes a, Lanes b) { return lanewise(a, b, [](double x, double y) { return x - y; }); }
-inline Lanes operator*(Lanes a, Lanes b) { return lanewise(a, b, [](double x, double y) { return x * y; }); }
-inline Lanes operator/(Lanes a, Lanes b) { return lanewise(a, b, [](double x, double y) { return x / y; }); }
-inline Lane_mask operator>(Lanes a, Lanes b) { return compare(a, b, [](double x, double y) { return x > y; }); }
-inline Lane_mask operator<=(Lanes a, Lanes b) { return compare(a, b, [](double x, double y) { return x <= y; }); }
-inline Lane_mask operator==(Lanes a, Lanes b) { return compare(a, b, [](double x, double y) { return x == y; }); }
-inline Lane_mask operator!=(Lanes a, Lanes b) { return compare(a, b, [](double x, double y) { return x != y; }); }
+inline Lanes operator+(Lanes a, Lanes b) {
+  return lanewise(a, b, [](double x, double y) { return x + y; });
+}
+inline Lanes operator-(Lanes a, Lanes b) {
+  return lanewise(a, b, [](double x, double y) { return x - y; });
+}
+inline Lanes operator*(Lanes a, Lanes b) {
+  return lanewise(a, b, [](double x, double y) { return x * y; });
+}
+inline Lanes operator/(Lanes a, Lanes b) {
+  return lanewise(a, b, [](double x, double y) { return x / y; });
+}
+inline Lane_mask operator>(Lanes a, Lanes b) {
+  return compare(a, b, [](double x, double y) { return x > y; });
+}
+inline Lane_mask operator<=(Lanes a, Lanes b) {
+  return compare(a, b, [](double x, double y) { return x <= y; });
+}
+inline Lane_mask operator==(Lanes a, Lanes b) {
+  return compare(a, b, [](double x, double y) { return x == y; });
+}
+inline Lane_mask operator!=(Lanes a, Lanes b) {
+  return compare(a, b, [](double x, double y) { return x != y; });
+}
 inline Lanes select(Lane_mask c, Lanes a, Lanes b) { return {c.m[0] ? a[0] : b[0], c.m[1] ? a[1] : b[1]}; }
 /// a where `c` holds, +0 elsewhere (as the SSE2 lanes' bit masks give).
 inline Lanes where(Lane_mask c, Lanes a) { return select(c, a, 0.0); }

@@ -79,7 +79,7 @@ void Level_repair::finish(double* state, Repair_report& report) {
 }
 
 void Level_repair::return_to_unrepaired(double* state, const double* unrepaired, const Point_2d* linear,
-                                       Repair_report& report) {
+                                        Repair_report& report) {
   Engine& e = *engine_;
   e.ring.use_state(state);
   report.vertices_left_repaired = repair::return_to_unrepaired(e.ring, e.pull, unrepaired, linear);

@@ -1,8 +1,8 @@
 #include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/limits.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
 #include "blend/Numeric_layout.h"
 #include "blend/blend_triangle.h"
-#include <polyblend/base/limits.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +34,8 @@ void check_points(const Numeric_layout& layout) {
       const Point_2d& p = points[s][v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Invalid_input(s, v, "coordinate is not finite");
       if (std::max(std::abs(p.x), std::abs(p.y)) > max_blend_coordinate)
-        throw Invalid_input(s, v, "a coordinate is beyond 1e75 in magnitude, the range of the blend; scale the shapes down");
+        throw Invalid_input(s, v,
+                            "a coordinate is beyond 1e75 in magnitude, the range of the blend; scale the shapes down");
     }
   }
 }
@@ -69,8 +70,8 @@ void check_topology(const Hierarchy_topology& topology) {
 void lay_out_slots(Numeric_layout& l) {
   const std::vector<Hierarchy_triangle>& triangles = l.topology.triangles();
   const std::size_t count = triangles.size();
-  std::vector<std::size_t> &order = l.order, &slot = l.slot, &parent_slot = l.parent_slot;
-  std::vector<Vertex_id> &detail = l.detail, &base_start = l.base_start, &base_end = l.base_end;
+  std::vector<std::size_t>&order = l.order, &slot = l.slot, &parent_slot = l.parent_slot;
+  std::vector<Vertex_id>&detail = l.detail, &base_start = l.base_start, &base_end = l.base_end;
   order.resize(count);
   std::iota(order.begin(), order.end(), std::size_t(0));
   // Reconstruction undoes the construction: higher levels first, and within
@@ -105,8 +106,8 @@ void measure_triangles(Numeric_layout& l) {
   std::vector<Slot_pair>& pairs = l.pairs;
   std::vector<unsigned char>& close_angles = l.close_angles;
   const std::vector<Polygon_2d>& points = l.points;
-  const std::vector<Vertex_id> &base_start = l.base_start, &base_end = l.base_end, &detail = l.detail;
-  const std::vector<std::size_t> &order = l.order, &parent_slot = l.parent_slot;
+  const std::vector<Vertex_id>&base_start = l.base_start, &base_end = l.base_end, &detail = l.detail;
+  const std::vector<std::size_t>&order = l.order, &parent_slot = l.parent_slot;
   pairs.assign((count + 1) / 2 * n, Slot_pair());
   std::vector<double> base_angle(count * n);
   // Slot order puts every parent before its children.

@@ -1,7 +1,7 @@
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/blend/Weight_field.h>
-#include "blend/weight_rules.h"
 #include <polyblend/io/poly.h>
+#include "blend/weight_rules.h"
 
 #include <algorithm>
 #include <cmath>

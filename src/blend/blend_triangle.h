@@ -67,14 +67,14 @@ inline double corner_excess(const Point_2d& a, const Point_2d& c, double la, dou
 
 /// One shape's triangle (u, v, w) as the blends use it.
 struct Triangle_measure {
-  double at_apex = 0.0;   ///< p + q - b
-  double at_start = 0.0;  ///< b + p - q
-  double at_end = 0.0;    ///< b + q - p
-  bool apex_left = true;  ///< v left of u -> w, or on its line
+  double at_apex = 0.0;     ///< p + q - b
+  double at_start = 0.0;    ///< b + p - q
+  double at_end = 0.0;      ///< b + q - p
+  bool apex_left = true;    ///< v left of u -> w, or on its line
   double base_angle = 0.0;  ///< direction of u -> w, in [-pi, pi]
-  double base = 0.0;      ///< b = |w - u|
-  double apex_x = 0.0;    ///< v - (u + w) / 2 along u -> w
-  double apex_y = 0.0;    ///< v - (u + w) / 2 across u -> w, positive to the left
+  double base = 0.0;        ///< b = |w - u|
+  double apex_x = 0.0;      ///< v - (u + w) / 2 along u -> w
+  double apex_y = 0.0;      ///< v - (u + w) / 2 across u -> w, positive to the left
 };
 
 /// Measures the triangle with base u -> w and apex (detail vertex) v.

@@ -1,5 +1,5 @@
-#include "commands.h"
 #include "command_support.h"
+#include "commands.h"
 #include "session.h"
 #include "shape_files.h"
 
@@ -41,7 +41,8 @@ struct Blend_command {
 
   int run_spec() const {
     if (!inputs.empty() || !hierarchy.empty() || !weights.empty())
-      throw CLI::ValidationError("--spec", "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
+      throw CLI::ValidationError("--spec",
+                                 "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
     Spec_morph session(spec, morph_options(construction, blending.options));
     write_polygon(output, session.frame(t), session.shapes());
     pictures.write(session, t);
@@ -50,7 +51,8 @@ struct Blend_command {
 
   int run() const {
     if (!spec.empty()) return run_spec();
-    if (inputs.empty() && hierarchy.empty()) throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
+    if (inputs.empty() && hierarchy.empty())
+      throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
     const std::vector<Polygon_2d> shapes = hierarchy.empty() ? shapes_to_blend(inputs) : read_shape_files(inputs);
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
     std::vector<double> w = weights;
@@ -81,16 +83,21 @@ void add_blend(CLI::App& app, int& exit_code) {
                   "Input shapes (.poly, .wkt, .svg; of different vertex counts, corresponded by arc length); optional "
                   "with --hierarchy")
       ->check(CLI::ExistingFile);
-  sub->add_option("--hierarchy", cmd->hierarchy, "Use this hierarchy JSON instead of building one")->check(CLI::ExistingFile);
-  sub->add_option("--spec", cmd->spec, "A blend spec (groups, weights, keyframes; doc/weights.md)")->check(CLI::ExistingFile);
-  sub->add_option("--t", cmd->t, "With --spec: the time of the frame, in [0, 1] (default 0)")->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--hierarchy", cmd->hierarchy, "Use this hierarchy JSON instead of building one")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--spec", cmd->spec, "A blend spec (groups, weights, keyframes; doc/weights.md)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--t", cmd->t, "With --spec: the time of the frame, in [0, 1] (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->pictures.add_to(sub);
-  sub->add_option("-w,--weights", cmd->weights, "One weight per shape, e.g. 0.5,0.3,0.2 (default: equal)")->delimiter(',');
+  sub->add_option("-w,--weights", cmd->weights, "One weight per shape, e.g. 0.5,0.3,0.2 (default: equal)")
+      ->delimiter(',');
   sub->add_flag("--scale", cmd->scale, "Scale every triangle to its current edge (paper Eq. 2 with w_s = 1)");
   cmd->blending.add_to(sub);
   sub->add_option("--method", cmd->method, "hierarchical (default) or linear (weighted vertex average)")
       ->check(CLI::IsMember({"hierarchical", "linear"}));
-  sub->add_option("-o,--output", cmd->output, "Output: .poly, .wkt or .svg (the inputs faint, the blend bold)")->required();
+  sub->add_option("-o,--output", cmd->output, "Output: .poly, .wkt or .svg (the inputs faint, the blend bold)")
+      ->required();
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });
 }

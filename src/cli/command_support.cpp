@@ -74,7 +74,8 @@ void write_groups_svg(const std::string& path, const Spec_morph& session) {
     for (std::size_t g = 0; g < session.spec().groups.size(); ++g)
       for (const Vertex_range& r : session.spec().groups[g].ranges) {
         Polygon_2d run(inputs[s].begin() + r.first, inputs[s].begin() + r.last + 1);
-        canvas.polyline(column, 0, run, "fill=\"none\" stroke=\"" + group_colour(session.spec(), g) + "\" stroke-width=\"4\"");
+        canvas.polyline(column, 0, run,
+                        "fill=\"none\" stroke=\"" + group_colour(session.spec(), g) + "\" stroke-width=\"4\"");
       }
     canvas.caption(column, 0, stem_of(session.spec().shapes[s]));
   }

@@ -19,9 +19,11 @@ void add_distance(CLI::App& app, int& exit_code) {
   sub->add_flag("--details", cmd->details, "Also print the optimal shift and rotation");
   sub->callback([cmd, &exit_code] {
     const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);
-    const Turning_distance_result r = naming_files(cmd->inputs, [&] { return turning_function_distance_details(shapes[0], shapes[1]); });
+    const Turning_distance_result r =
+        naming_files(cmd->inputs, [&] { return turning_function_distance_details(shapes[0], shapes[1]); });
     std::cout << format_double(r.distance) << '\n';
-    if (cmd->details) std::cout << "shift " << format_double(r.shift) << "\nrotation " << format_double(r.rotation) << '\n';
+    if (cmd->details)
+      std::cout << "shift " << format_double(r.shift) << "\nrotation " << format_double(r.rotation) << '\n';
     exit_code = success;
   });
 }

@@ -5,14 +5,14 @@
 #include "session.h"
 #include "shape_files.h"
 
-#include <polyblend/handover.h>
-#include <polyblend/blend/Blender.h>
-#include <polyblend/base/numbers.h>
-#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/check_simple.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/base/shape_measures.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/handover.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/pictures/svg.h>
-#include <polyblend/base/shape_measures.h>
 
 #include <algorithm>
 #include <cmath>
@@ -179,7 +179,8 @@ void add_eval(CLI::App& app, int& exit_code) {
       ->expected(2, -1)
       ->check(CLI::ExistingFile);
   sub->add_option("--frames", cmd->frames, "Frames of the morph (default 101)")->check(CLI::Range(2, 100000));
-  sub->add_option("--strip", cmd->strip, "Also draw seven frames of linear, hierarchical and paper blends to this .svg");
+  sub->add_option("--strip", cmd->strip,
+                  "Also draw seven frames of linear, hierarchical and paper blends to this .svg");
   cmd->construction.add_to(sub);
   cmd->blending.add_to(sub, false);
   sub->callback([cmd, &exit_code] { exit_code = cmd->run(); });

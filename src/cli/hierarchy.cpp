@@ -1,5 +1,5 @@
-#include "commands.h"
 #include "command_support.h"
+#include "commands.h"
 #include "session.h"
 #include "shape_files.h"
 
@@ -34,7 +34,8 @@ struct Hierarchy_command {
               << t.triangles().size() << ", levels " << t.level_count() << ", inserted vertices "
               << t.inserted_vertex_count() << " (size " << h.statistics().size_refinement_vertices << ", forced "
               << h.statistics().forced_refinement_vertices << "), d_max " << std::setprecision(4)
-              << h.statistics().d_max << (h.statistics().size_budget_exhausted ? " (size budget spent)" : "") << ", " << std::fixed << std::setprecision(3) << seconds << " s\n";
+              << h.statistics().d_max << (h.statistics().size_budget_exhausted ? " (size budget spent)" : "") << ", "
+              << std::fixed << std::setprecision(3) << seconds << " s\n";
     return success;
   }
 };
@@ -44,7 +45,9 @@ struct Hierarchy_command {
 void add_hierarchy(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Hierarchy_command>();
   CLI::App* sub = app.add_subcommand("hierarchy", "Build the compatible hierarchies of corresponding shapes");
-  sub->add_option("shapes", cmd->inputs, "Input shapes (.poly), all with the same vertex count")->required()->check(CLI::ExistingFile);
+  sub->add_option("shapes", cmd->inputs, "Input shapes (.poly), all with the same vertex count")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", cmd->output, "Hierarchy JSON to write")->required();
   sub->add_option("--svg", cmd->svg, "Also draw the levels and triangles as SVG");
   sub->add_option("--kernel", cmd->kernel, "epick (exact predicates, the default) or epeck (exact constructions too)");

@@ -1,5 +1,5 @@
-#include "commands.h"
 #include "command_support.h"
+#include "commands.h"
 #include "session.h"
 #include "shape_files.h"
 
@@ -8,10 +8,10 @@
 #include <polyblend/pictures/png.h>
 #include <polyblend/pictures/svg.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 namespace polyblend::cli {
 
@@ -61,7 +61,8 @@ struct Morph_command {
     if (numbered_files && extension != ".svg" && extension != ".png")
       throw CLI::ValidationError("--output", "numbered frames must be .svg or .png, not '" + extension + "'");
     if (!numbered_files && extension != ".svg")
-      throw CLI::ValidationError("--output", "a morph goes to an animated .svg or to numbered frames (frames/%04d.png)");
+      throw CLI::ValidationError("--output",
+                                 "a morph goes to an animated .svg or to numbered frames (frames/%04d.png)");
     std::vector<Polygon_2d> all;
     const Progress_bar bar(count);
     bool all_simple = true;
@@ -105,7 +106,8 @@ void add_morph(CLI::App& app, int& exit_code) {
   // Every frame is kept until the output is written, so the count is capped.
   const CLI::Range frame_count(std::size_t{1}, max_frames);
   sub->add_option("--frames", cmd->frames, "Number of frames (default: the spec's)")->check(frame_count);
-  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")->check(frame_count);
+  sub->add_option("--strip", cmd->strip, "Write a film strip of N frames to the .svg output instead")
+      ->check(frame_count);
   cmd->blending.add_to(sub);
   cmd->pictures.add_to(sub);
   cmd->construction.add_to(sub);

@@ -3,9 +3,9 @@
 #include "commands.h"
 #include "shape_files.h"
 
-#include <polyblend/io/poly.h>
 #include <polyblend/base/limits.h>
 #include <polyblend/correspondence/resample.h>
+#include <polyblend/io/poly.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -49,11 +49,12 @@ std::vector<std::vector<std::size_t>> parse_keep(const std::vector<std::string>&
     if (colon == std::string::npos) throw bad_keep(item, "expected SHAPE:I,J,... (no ':')");
     const std::size_t shape = parse_index(item.substr(0, colon), item);
     if (shape >= inputs.size())
-      throw bad_keep(item, "there is no shape " + std::to_string(shape) + " among the " + std::to_string(inputs.size()) +
-                               " inputs (counted from 0)");
+      throw bad_keep(item, "there is no shape " + std::to_string(shape) + " among the " +
+                               std::to_string(inputs.size()) + " inputs (counted from 0)");
     if (given[shape]) throw bad_keep(item, "shape " + std::to_string(shape) + " has anchors already");
     given[shape] = true;
-    for (const std::string& index : split(item.substr(colon + 1), ',')) anchors[shape].push_back(parse_index(index, item));
+    for (const std::string& index : split(item.substr(colon + 1), ','))
+      anchors[shape].push_back(parse_index(index, item));
   }
   for (std::size_t s = 0; s < inputs.size(); ++s)
     if (!given[s])
@@ -109,14 +110,16 @@ struct Resample_command {
 
 void add_resample(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Resample_command>();
-  CLI::App* sub = app.add_subcommand("resample", "Resample outlines by arc length into corresponding shapes of N vertices");
+  CLI::App* sub =
+      app.add_subcommand("resample", "Resample outlines by arc length into corresponding shapes of N vertices");
   sub->add_option("shapes", cmd->inputs, "Outlines (.poly, .wkt or .svg), the first one the reference")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("-n,--vertices", cmd->n, "The vertex count of every output, at least 3")
       ->required()
       ->check(CLI::NonNegativeNumber);  // a negative count would wrap around
-  sub->add_option("-o,--output", cmd->directory, "The directory to write DIR/<stem>.poly into, one per input")->required();
+  sub->add_option("-o,--output", cmd->directory, "The directory to write DIR/<stem>.poly into, one per input")
+      ->required();
   sub->add_option("--keep", cmd->keep,
                   "Anchors of one input, SHAPE:I,J,... (shape in input order, vertex indices as read, from 0); "
                   "once per input, the k-th anchors of all inputs correspond")

@@ -1,10 +1,9 @@
 #include "session.h"
 
-
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <unistd.h>
 
 namespace polyblend::cli {
 
@@ -81,7 +80,8 @@ Blend_spec uniform_spec(const std::vector<std::string>& paths, std::size_t verte
 }
 
 std::string group_colour(const Blend_spec& spec, std::size_t g) {
-  static const char* palette[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324"};
+  static const char* palette[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231",
+                                  "#911eb4", "#42d4f4", "#f032e6", "#9a6324"};
   return spec.groups[g].colour.empty() ? palette[g % 8] : spec.groups[g].colour;
 }
 

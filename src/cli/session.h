@@ -54,7 +54,8 @@ Morph_options morph_options(const Construction_flags& construction, const Blende
 template <class Traits>
 Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, const std::vector<Polygon_2d>& shapes,
                                      const Construction_flags& flags) {
-  return naming_files(paths, [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
+  return naming_files(paths,
+                      [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
 }
 
 /// A spec of one group of all vertices with equal weights: the shapes as

@@ -14,7 +14,8 @@ void add_stats(CLI::App& app, int& exit_code) {
     Construction_flags construction;
   };
   auto cmd = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("stats", "Levels, triangles and inserted vertices for a set and each pair (paper Table 1)");
+  CLI::App* sub =
+      app.add_subcommand("stats", "Levels, triangles and inserted vertices for a set and each pair (paper Table 1)");
   sub->add_option("shapes", cmd->inputs, "Two or more shapes (.poly)")->required()->check(CLI::ExistingFile);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] {

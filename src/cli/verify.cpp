@@ -1,5 +1,5 @@
-#include "commands.h"
 #include "command_support.h"
+#include "commands.h"
 #include "session.h"
 #include "shape_files.h"
 
@@ -37,14 +37,14 @@ struct Verify_command {
               << result.levels_checked_independently << " of " << result.level_count + 1 << " level polygons)\n";
     return success;
   }
-
 };
 
 }  // namespace
 
 void add_verify(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Verify_command>();
-  CLI::App* sub = app.add_subcommand("verify", "Check a hierarchy JSON exactly (exit 0 valid, 1 invalid, 2 unreadable)");
+  CLI::App* sub =
+      app.add_subcommand("verify", "Check a hierarchy JSON exactly (exit 0 valid, 1 invalid, 2 unreadable)");
   sub->add_option("hierarchy", cmd->hierarchy, "Hierarchy JSON")->required()->check(CLI::ExistingFile);
   sub->add_option("shapes", cmd->inputs, "The input shapes it must start from (optional)")->check(CLI::ExistingFile);
   sub->add_option("--kernel", cmd->kernel, "epick or epeck (default: epeck when the file has rational coordinates)");

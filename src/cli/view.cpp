@@ -1,13 +1,13 @@
 // polyblend view: the interactive blend in the browser (doc/view.md).
 #include "commands.h"
-#include "shape_files.h"
 #include "session.h"
+#include "shape_files.h"
 #include "view_server.h"
 
-#include <iostream>
-#include <memory>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <iostream>
+#include <memory>
 #include <thread>
 
 extern char** environ;
@@ -23,13 +23,16 @@ struct View_command {
   Construction_flags construction;
   Blend_flags blending;
 
-  bool is_spec() const { return inputs.size() == 1 && inputs[0].size() > 5 && inputs[0].substr(inputs[0].size() - 5) == ".json"; }
+  bool is_spec() const {
+    return inputs.size() == 1 && inputs[0].size() > 5 && inputs[0].substr(inputs[0].size() - 5) == ".json";
+  }
 
   std::unique_ptr<Spec_morph> session() const {
     if (is_spec()) return std::make_unique<Spec_morph>(inputs[0], morph_options(construction, blending.options));
     std::vector<Polygon_2d> shapes = shapes_to_blend(inputs);
     Blend_spec spec = uniform_spec(inputs, shapes.front().size());
-    return std::make_unique<Spec_morph>(std::move(spec), std::move(shapes), morph_options(construction, blending.options));
+    return std::make_unique<Spec_morph>(std::move(spec), std::move(shapes),
+                                        morph_options(construction, blending.options));
   }
 
   // The system's browser, if there is one; the URL is printed either way.
@@ -60,7 +63,9 @@ struct View_command {
 void add_view(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<View_command>();
   CLI::App* sub = app.add_subcommand("view", "Blend interactively in the browser: a page served on 127.0.0.1");
-  sub->add_option("inputs", cmd->inputs, "A spec (.json) or the shapes (.poly, .wkt, .svg)")->required()->check(CLI::ExistingFile);
+  sub->add_option("inputs", cmd->inputs, "A spec (.json) or the shapes (.poly, .wkt, .svg)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--port", cmd->port, "The port on 127.0.0.1 (default: a free one)")->check(CLI::Range(0, 65535));
   sub->add_flag("--open", cmd->open, "Also open the page in the system's browser");
   cmd->blending.add_to(sub, false);

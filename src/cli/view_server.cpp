@@ -41,7 +41,8 @@ double number_field(const json& value, const std::string& name, double low, doub
   if (!value.is_number()) throw Bad_request(name + ": expected a number");
   const double x = value.get<double>();
   if (!std::isfinite(x) || x < low || x > high)
-    throw Bad_request(name + ": " + format_double(x) + " is not in [" + format_double(low) + ", " + format_double(high) + "]");
+    throw Bad_request(name + ": " + format_double(x) + " is not in [" + format_double(low) + ", " +
+                      format_double(high) + "]");
   return x;
 }
 
@@ -54,8 +55,8 @@ const json& array_field(const json& value, const std::string& name, std::size_t 
 std::vector<double> shape_weights(const json& value, const std::string& name, std::size_t shape_count) {
   std::vector<double> out;
   for (std::size_t s = 0; s < shape_count; ++s)
-    out.push_back(number_field(array_field(value, name, shape_count)[s], name + "[" + std::to_string(s) + "]", 0,
-                               HUGE_VAL));
+    out.push_back(
+        number_field(array_field(value, name, shape_count)[s], name + "[" + std::to_string(s) + "]", 0, HUGE_VAL));
   try {
     validate_weights(out, shape_count);
   } catch (const Invalid_input& e) {
@@ -104,10 +105,12 @@ Frame_request parse_frame_request(const std::string& body, const Spec_morph& ses
   }
   frame.frames = 1;
   frame.output.clear();
-  if (session.spec().frames > 1) frame.description = "The frame at t = " + format_double(t) + " of: " + frame.description;
+  if (session.spec().frames > 1)
+    frame.description = "The frame at t = " + format_double(t) + " of: " + frame.description;
   if (request.contains("method")) {
     const json& method = request["method"];
-    if (method != "hierarchical" && method != "linear") throw Bad_request("method: expected \"hierarchical\" or \"linear\"");
+    if (method != "hierarchical" && method != "linear")
+      throw Bad_request("method: expected \"hierarchical\" or \"linear\"");
     out.linear = method == "linear";
   }
   if (request.contains("compare")) {
@@ -218,11 +221,18 @@ json info_json(const Spec_morph& session) {
     morph = morph || !group.keyframes.empty();
   }
   json colours = json::array();
-  for (int level = 0; level <= h.level_count(); ++level) colours.push_back(level_colour(std::max(level, 1), h.level_count()));
-  return {{"description", spec.description}, {"shapes", shapes},           {"groups", groups},
-          {"sigma", spec.sigma},             {"morph", morph},             {"frames", spec.frames},
-          {"vertex_count", h.input_vertex_count()}, {"triangle_count", h.triangle_count()},
-          {"level_count", h.level_count()},  {"level_colours", colours}};
+  for (int level = 0; level <= h.level_count(); ++level)
+    colours.push_back(level_colour(std::max(level, 1), h.level_count()));
+  return {{"description", spec.description},
+          {"shapes", shapes},
+          {"groups", groups},
+          {"sigma", spec.sigma},
+          {"morph", morph},
+          {"frames", spec.frames},
+          {"vertex_count", h.input_vertex_count()},
+          {"triangle_count", h.triangle_count()},
+          {"level_count", h.level_count()},
+          {"level_colours", colours}};
 }
 
 std::string content_type(const std::string& path) {

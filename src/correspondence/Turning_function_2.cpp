@@ -1,5 +1,5 @@
-#include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/correspondence/Turning_function_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -425,8 +425,7 @@ double best_critical_shift(const Turning_function& P, const Turning_function& Q)
   const std::vector<double> e = jumps(Q);
   Event_lists lists(P, Q, d, e);
   Shift_sweep sweep(moments_at(P, Q, 0.0).mean, initial_slope(P, Q, d));
-  sweep_in_blocks(lists, P.breakpoints.size() * Q.breakpoints.size(), target_block_size(Q.breakpoints.size()),
-                  sweep);
+  sweep_in_blocks(lists, P.breakpoints.size() * Q.breakpoints.size(), target_block_size(Q.breakpoints.size()), sweep);
   return sweep.best_shift();
 }
 
@@ -447,7 +446,7 @@ Turning_distance_result turning_function_distance_details(const Polygon_2d& P, c
   // The sweep keeps one list per breakpoint of its second argument: give it
   // the smaller function.
   const double t = fQ.breakpoints.size() <= fP.breakpoints.size() ? best_critical_shift(fP, fQ)
-                                                                   : opposite_shift(best_critical_shift(fQ, fP));
+                                                                  : opposite_shift(best_critical_shift(fQ, fP));
   return result_at(fP, fQ, t);
 }
 

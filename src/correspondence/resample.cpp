@@ -1,5 +1,5 @@
-#include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/base/check_simple.h>
+#include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/correspondence/resample.h>
 #include "base/exact_segments.h"
 
@@ -238,7 +238,8 @@ double aligned_start(const std::vector<Prepared_outline>& prepared, std::size_t 
 double start_in_place(const std::vector<Prepared_outline>& prepared, std::size_t shape, std::size_t alignment_samples) {
   const Measured_outline &first = prepared[0].outline, &outline = prepared[shape].outline;
   const std::size_t m = alignment_samples;
-  const Polygon_2d p = points_of(first, even_samples(first, 0.0, m)), q = points_of(outline, even_samples(outline, 0.0, m));
+  const Polygon_2d p = points_of(first, even_samples(first, 0.0, m)),
+                   q = points_of(outline, even_samples(outline, 0.0, m));
   std::size_t best = 0;
   double best_sum = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < m; ++k) {

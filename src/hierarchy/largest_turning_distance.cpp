@@ -1,7 +1,7 @@
-#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/correspondence/resample.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,8 +39,7 @@ Polygon_2d measured_copy(const Polygon_2d& shape, std::size_t size) {
 
 // The pairs are independent and each takes O(m n log(m n)): they are shared
 // among the threads. The maximum does not depend on the order.
-double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size,
-                                std::size_t threads) {
+double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size, std::size_t threads) {
   std::vector<Polygon_2d> copies;
   for (const Polygon_2d& shape : shapes) copies.push_back(measured_copy(shape, resample_size));
   std::vector<std::pair<std::size_t, std::size_t>> pairs;

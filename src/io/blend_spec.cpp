@@ -1,17 +1,17 @@
-#include <polyblend/io/blend_spec.h>
-#include "blend/weight_rules.h"
 #include <polyblend/base/limits.h>
-#include <polyblend/io/text_file.h>
+#include <polyblend/io/blend_spec.h>
 #include <polyblend/io/shape_file.h>
+#include <polyblend/io/text_file.h>
+#include "blend/weight_rules.h"
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <initializer_list>
 #include <limits>
 #include <ostream>
+#include <sstream>
 
 #include "parse_json.h"
 
@@ -84,7 +84,8 @@ void check_group_weights(const Blend_spec& spec, const Blend_spec_group& group, 
     spec_error(spec.source, v->item == Rule_violation::npos ? at : json_member(at, "t"), v->reason);
   }
   for (std::size_t k = 0; k < group.keyframes.size(); ++k)
-    check_weight_list(spec.source, json_member(json_element(path, k), "weights"), group.keyframes[k].weights, shape_count);
+    check_weight_list(spec.source, json_member(json_element(path, k), "weights"), group.keyframes[k].weights,
+                      shape_count);
 }
 
 void check_partition(const Blend_spec& spec, std::size_t vertex_count) {
@@ -249,8 +250,8 @@ std::size_t read_vertex_count(const Reader& r, const std::vector<std::string>& s
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const std::size_t n = read_shape_file(shapes[i]).size();
     if (i > 0 && n != count)
-      r.fail(json_element("shapes", i), json_string(shapes[i]) + " has " + std::to_string(n) + " vertices, shapes[0] has " +
-                                       std::to_string(count));
+      r.fail(json_element("shapes", i), json_string(shapes[i]) + " has " + std::to_string(n) +
+                                            " vertices, shapes[0] has " + std::to_string(count));
     count = n;
   }
   return count;
@@ -294,7 +295,8 @@ Blend_spec read_blend_spec(std::istream& in, const std::string& source) {
   spec.source = source;
   spec.shapes = read_shapes(r, root);
   const Json& groups = r.array(r.required(root, "", "groups"), "groups", "groups");
-  for (std::size_t g = 0; g < groups.size(); ++g) spec.groups.push_back(read_group(r, groups[g], json_element("groups", g)));
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    spec.groups.push_back(read_group(r, groups[g], json_element("groups", g)));
   check_names(spec);
   read_weights(r, root, spec);
   read_parameters(r, root, spec);
@@ -325,9 +327,9 @@ void validate_against(const Blend_spec& spec, std::size_t vertex_count, std::siz
   if (auto reason = internal::check_epsilon(spec.epsilon)) spec_error(spec.source, "epsilon", *reason);
   if (spec.frames == 0) spec_error(spec.source, "frames", "expected at least one frame");
   if (spec.frames > max_frames)
-    spec_error(spec.source, "frames",
-               std::to_string(spec.frames) + " frames are more than the " + std::to_string(max_frames) +
-                   " a morph renders");
+    spec_error(
+        spec.source, "frames",
+        std::to_string(spec.frames) + " frames are more than the " + std::to_string(max_frames) + " a morph renders");
 }
 
 void write_blend_spec(std::ostream& out, const Blend_spec& spec, const std::string& directory) {

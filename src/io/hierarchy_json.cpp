@@ -1,7 +1,7 @@
 #include <polyblend/io/hierarchy_json.h>
-#include "io/quoted.h"
 #include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
+#include "io/quoted.h"
 
 #include "parse_json.h"
 
@@ -64,12 +64,15 @@ class Reader : public internal::Json_reader {
     // JSON integers from 0 up are unsigned; a negative one is signed.
     if (!value.is_number_unsigned()) fail(path, std::string("expected a non-negative integer (") + what + ")");
     const auto v = value.get<unsigned long long>();
-    if (v >= limit) fail(path, std::string(what) + " " + std::to_string(v) + " is out of range (at most " + std::to_string(limit - 1) + ")");
+    if (v >= limit)
+      fail(path, std::string(what) + " " + std::to_string(v) + " is out of range (at most " +
+                     std::to_string(limit - 1) + ")");
     return static_cast<std::size_t>(v);
   }
 
   int level(const Json& value, const std::string& path) const {
-    if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > std::numeric_limits<int>::max())
+    if (!value.is_number_integer() || value.get<long long>() < 1 ||
+        value.get<long long>() > std::numeric_limits<int>::max())
       fail(path, "expected a level (a positive integer)");
     return value.get<int>();
   }
@@ -94,8 +97,8 @@ class Reader : public internal::Json_reader {
       std::size_t start = allow_sign && !s.empty() && s[0] == '-' ? 1 : 0;
       return s.size() > start && s.find_first_not_of("0123456789", start) == std::string::npos;
     };
-    if (slash == std::string::npos || !integer(text.substr(0, slash), true) || !integer(text.substr(slash + 1), false) ||
-        text.find_first_not_of('0', slash + 1) == std::string::npos)
+    if (slash == std::string::npos || !integer(text.substr(0, slash), true) ||
+        !integer(text.substr(slash + 1), false) || text.find_first_not_of('0', slash + 1) == std::string::npos)
       fail(path, "expected a rational \"p/q\" of decimal integers (q > 0), found \"" + text + "\"");
     return {rational_value(text, path), text};
   }
@@ -152,10 +155,13 @@ std::vector<Hierarchy_event> read_events(const Reader& r, const Json& root, std:
     const std::string path = Reader::at("events", i);
     const Json& e = events[i];
     const Json& op = r.field(e, path, "op");
-    const auto vertex = static_cast<Vertex_id>(r.index(r.field(e, path, "vertex"), path + ".vertex", vertex_count, "vertex"));
+    const auto vertex =
+        static_cast<Vertex_id>(r.index(r.field(e, path, "vertex"), path + ".vertex", vertex_count, "vertex"));
     if (op == "insert") {
-      const auto after = static_cast<Vertex_id>(r.index(r.field(e, path, "after"), path + ".after", vertex_count, "vertex"));
-      const auto before = static_cast<Vertex_id>(r.index(r.field(e, path, "before"), path + ".before", vertex_count, "vertex"));
+      const auto after =
+          static_cast<Vertex_id>(r.index(r.field(e, path, "after"), path + ".after", vertex_count, "vertex"));
+      const auto before =
+          static_cast<Vertex_id>(r.index(r.field(e, path, "before"), path + ".before", vertex_count, "vertex"));
       out.push_back(Hierarchy_event::insertion(vertex, after, before, 0));
     } else if (op == "remove") {
       out.push_back(Hierarchy_event::removal(vertex, r.level(r.field(e, path, "level"), path + ".level")));
@@ -232,11 +238,14 @@ Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& sour
   if (r.field(root, "", "format") != "polyblend.hierarchy") r.fail("format", "expected \"polyblend.hierarchy\"");
   if (r.field(root, "", "version") != 1) r.fail("version", "unsupported version (this reader knows version 1)");
   const Json& points = r.array(r.field(root, "", "points"), "points");
-  const std::size_t shape_count = r.index(r.field(root, "", "shape_count"), "shape_count", points.size() + 1, "shape count");
+  const std::size_t shape_count =
+      r.index(r.field(root, "", "shape_count"), "shape_count", points.size() + 1, "shape count");
   if (shape_count == 0 || shape_count != points.size())
-    r.fail("shape_count", "is " + std::to_string(shape_count) + " but \"points\" has " + std::to_string(points.size()) + " shapes");
+    r.fail("shape_count",
+           "is " + std::to_string(shape_count) + " but \"points\" has " + std::to_string(points.size()) + " shapes");
   const std::size_t vertex_count = points.empty() || !points[0].is_array() ? 0 : points[0].size();
-  const std::size_t n = r.index(r.field(root, "", "input_vertex_count"), "input_vertex_count", vertex_count + 1, "input vertex count");
+  const std::size_t n =
+      r.index(r.field(root, "", "input_vertex_count"), "input_vertex_count", vertex_count + 1, "input vertex count");
   if (r.index(r.field(root, "", "vertex_count"), "vertex_count", vertex_count + 1, "vertex count") != vertex_count)
     r.fail("vertex_count", "does not match the " + std::to_string(vertex_count) + " points of shape 0");
   if (n < 3) r.fail("input_vertex_count", "a polygon needs at least 3 vertices");

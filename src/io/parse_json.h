@@ -5,8 +5,8 @@
 #define POLYBLEND_SRC_IO_PARSE_JSON_H
 
 #include <polyblend/base/Invalid_input.h>
-#include "io/read_text.h"
 #include <polyblend/base/limits.h>
+#include "io/read_text.h"
 
 #include <nlohmann/json.hpp>
 

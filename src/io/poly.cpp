@@ -1,7 +1,7 @@
-#include <polyblend/io/poly.h>
-#include "io/quoted.h"
 #include <polyblend/base/limits.h>
+#include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
+#include "io/quoted.h"
 
 #include <charconv>
 #include <cmath>
@@ -94,14 +94,15 @@ Polygon_2d read_poly(std::istream& in, const std::string& source) {
     double xy[2];
     for (double& c : xy) {
       if (!reader.next(token))
-        reader.fail(reader.line() + 1, "the file declares " + std::to_string(count) + " vertices but ends after " +
-                                           std::to_string(i));
+        reader.fail(reader.line() + 1,
+                    "the file declares " + std::to_string(count) + " vertices but ends after " + std::to_string(i));
       c = parse_coordinate(reader, token, i);
     }
     polygon.push_back({xy[0], xy[1]});
   }
   if (reader.next(token))
-    reader.fail("unexpected data " + internal::quoted(token) + " after the " + std::to_string(count) + " declared vertices");
+    reader.fail("unexpected data " + internal::quoted(token) + " after the " + std::to_string(count) +
+                " declared vertices");
   return polygon;
 }
 

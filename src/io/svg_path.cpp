@@ -1,7 +1,7 @@
-#include <polyblend/io/svg_path.h>
-#include <polyblend/base/numbers.h>
-#include "io/read_text.h"
 #include <polyblend/base/limits.h>
+#include <polyblend/base/numbers.h>
+#include <polyblend/io/svg_path.h>
+#include "io/read_text.h"
 
 #include <algorithm>
 #include <array>
@@ -464,7 +464,8 @@ std::optional<std::pair<std::size_t, std::size_t>> find_path_data(const std::str
 
 Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options, const std::string& source) {
   if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
-    throw Invalid_input(Invalid_input::npos, Invalid_input::npos, "Svg_path_options::tolerance must be finite and >= 0");
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "Svg_path_options::tolerance must be finite and >= 0");
   const std::vector<Subpath> subpaths = Path_parser(d, source).parse();
   const double tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance(subpaths);
   std::vector<Polygon_2d> contours;

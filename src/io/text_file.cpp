@@ -1,7 +1,7 @@
 #include <polyblend/base/Invalid_input.h>
-#include "io/read_text.h"
-#include <polyblend/io/text_file.h>
 #include <polyblend/base/limits.h>
+#include <polyblend/io/text_file.h>
+#include "io/read_text.h"
 
 #include <fstream>
 #include <istream>

@@ -1,8 +1,8 @@
-#include "io/quoted.h"
-#include "io/read_text.h"
 #include <polyblend/base/limits.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/wkt.h>
+#include "io/quoted.h"
+#include "io/read_text.h"
 
 #include <algorithm>
 #include <array>

@@ -37,16 +37,18 @@ struct Spec_morph::State {
   Triangle_weights triangle_weights;
   Blender plain_blender;
   std::unique_ptr<Blender> repairing_blender;  // made on the first repaired frame
-  Blender_options repairing_options;  // plain_blender has the same without repair
+  Blender_options repairing_options;           // plain_blender has the same without repair
   bool repair = false;
 };
 
 Spec_morph::State::State(Blend_spec spec_, std::vector<Polygon_2d> shapes_, const Morph_options& options)
     : spec(std::move(spec_)),
       shapes(shapes_.empty() ? read_shape_files(spec.shapes) : std::move(shapes_)),
-      hierarchy(make_numeric_hierarchy(naming_files(spec.shapes, [&] {
-        return Compatible_hierarchy_2<Epick_hierarchy_traits>(kernel_points(shapes), options.construction);
-      }))),
+      hierarchy(make_numeric_hierarchy(naming_files(spec.shapes,
+                                                    [&] {
+                                                      return Compatible_hierarchy_2<Epick_hierarchy_traits>(
+                                                          kernel_points(shapes), options.construction);
+                                                    }))),
       field(hierarchy.topology(), vertex_groups(spec), spec.sigma, spec.epsilon),
       tracks(weight_tracks(spec)),
       group_rows(spec.groups.size(), std::vector<double>(shapes.size())),
@@ -60,9 +62,9 @@ Spec_morph::State::State(Blend_spec spec_, std::vector<Polygon_2d> shapes_, cons
 // are not those it was built with; the groups' vertices are the spec's.
 void Spec_morph::State::use_field_of(const Blend_spec& frame) {
   if (frame.groups.size() != spec.groups.size())
-    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
-                        "expected " + std::to_string(spec.groups.size()) + " groups, got " +
-                            std::to_string(frame.groups.size()));
+    throw Invalid_input(
+        Invalid_input::npos, Invalid_input::npos,
+        "expected " + std::to_string(spec.groups.size()) + " groups, got " + std::to_string(frame.groups.size()));
   std::vector<bool> scaling;
   for (const Blend_spec_group& g : frame.groups) scaling.push_back(g.scaling);
   if (frame.sigma == field.sigma() && frame.epsilon == field.epsilon() && scaling == field_scaling) return;

@@ -1,8 +1,8 @@
 #include <polyblend/base/Invalid_input.h>
-#include <polyblend/io/poly.h>
-#include <polyblend/pictures/svg.h>
-#include <polyblend/io/text_file.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/io/text_file.h>
+#include <polyblend/pictures/svg.h>
 
 #include <algorithm>
 #include <cmath>
@@ -92,10 +92,12 @@ void write_animated_svg(const std::string& path, const std::vector<Polygon_2d>& 
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size << "\" viewBox=\"0 0 "
       << size << ' ' << size << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (const Polygon_2d& input : inputs)
-    out << "<path d=\"" << svg_path_data(input, view) << "\" fill=\"none\" stroke=\"#bbb\" stroke-dasharray=\"4 3\"/>\n";
+    out << "<path d=\"" << svg_path_data(input, view)
+        << "\" fill=\"none\" stroke=\"#bbb\" stroke-dasharray=\"4 3\"/>\n";
   const std::string first = frames.empty() ? "" : svg_path_data(frames.front(), view);
   out << "<path d=\"" << first << "\" fill=\"#3b7dd8\" fill-opacity=\"0.45\" stroke=\"#123\" stroke-width=\"2\">\n"
-      << "<animate attributeName=\"d\" dur=\"" << seconds << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"";
+      << "<animate attributeName=\"d\" dur=\"" << seconds
+      << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"";
   for (std::size_t k = 0; k < frames.size(); ++k) out << (k ? ";" : "") << svg_path_data(frames[k], view);
   out << "\"/>\n</path>\n</svg>\n";
   write_text_file(path, out.str());
@@ -109,7 +111,8 @@ void write_strip_svg(const std::string& path, const std::vector<Polygon_2d>& fra
   for (int k = 0; k < count; ++k) {
     const int column = k % columns, row = k / columns;
     canvas.fit(column, row, view);
-    canvas.polygon(column, row, frames[k], "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
+    canvas.polygon(column, row, frames[k],
+                   "fill=\"#3b7dd8\" fill-opacity=\"0.4\" stroke=\"#123\" stroke-width=\"1.5\"");
     if (static_cast<std::size_t>(k) < captions.size()) canvas.caption(column, row, captions[k]);
   }
   canvas.save(path);
@@ -122,7 +125,8 @@ constexpr double two_pi = 2 * pi;
 // Theta(x) for any x: the pieces on [0, 1), and Theta(x + 1) = Theta(x) + 2 pi.
 double theta(const Turning_function& f, double x) {
   const double turns = std::floor(x);
-  const auto piece = std::upper_bound(f.breakpoints.begin(), f.breakpoints.end(), x - turns) - f.breakpoints.begin() - 1;
+  const auto piece =
+      std::upper_bound(f.breakpoints.begin(), f.breakpoints.end(), x - turns) - f.breakpoints.begin() - 1;
   return f.angles[static_cast<std::size_t>(piece)] + two_pi * turns;
 }
 
@@ -205,7 +209,8 @@ void write_levels_svg(const std::string& path, const Hierarchy_topology& topolog
       const int column = static_cast<int>(k) + 1;
       canvas.polygon(column, row, input, "fill=\"none\" stroke=\"#bbb\" stroke-width=\"0.6\"");
       canvas.polygon(column, row, polygon_of(topology.polygon_at_level(shown[k])),
-                     "fill=\"" + level_colour(std::max(shown[k], 1), levels) + "\" fill-opacity=\"0.6\" stroke=\"#111\" stroke-width=\"1\"");
+                     "fill=\"" + level_colour(std::max(shown[k], 1), levels) +
+                         "\" fill-opacity=\"0.6\" stroke=\"#111\" stroke-width=\"1\"");
       canvas.caption(column, row, "level " + std::to_string(shown[k]));
     }
   }

@@ -38,7 +38,8 @@ TEST(Check_simple, AgreesWithCgalOnRandomPolygonsAndTheirDamage) {
     const auto polygon = random_polygon<Epick>(4 + round % 30, random, round % 2 ? 10 : 0);
     Polygon_2d p;
     for (const auto& q : polygon) p.push_back({q.x(), q.y()});
-    if (round % 3) std::swap(p[random.get_int(0, static_cast<int>(p.size()))], p[random.get_int(0, static_cast<int>(p.size()))]);
+    if (round % 3)
+      std::swap(p[random.get_int(0, static_cast<int>(p.size()))], p[random.get_int(0, static_cast<int>(p.size()))]);
     const auto k = to_kernel<Epick>(p);
     const bool reference = CGAL::is_simple_2(k.begin(), k.end(), Epick());
     ASSERT_EQ(static_cast<bool>(check_simple(p)), reference) << "round " << round;

@@ -3,10 +3,10 @@
 #include "allocation_counter.h"
 #include "test_geometry.h"
 
-#include <polyblend/blend/Blender.h>
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
 #include "blend/blend_triangle.h"
 
@@ -21,7 +21,6 @@
 #include <limits>
 #include <new>
 #include <vector>
-
 
 namespace {
 
@@ -49,7 +48,6 @@ double diameter(const Polygon_2d& polygon) {
   return d;
 }
 
-
 bool all_finite(const Polygon_2d& polygon) {
   return std::all_of(polygon.begin(), polygon.end(),
                      [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); });
@@ -76,10 +74,14 @@ Polygon_2d sampled_rectangle(std::size_t n) {
   const double perimeter = 6;
   for (std::size_t i = 0; i < n; ++i) {
     double s = perimeter * i / n;
-    if (s < 2) out.push_back({s, 0});
-    else if ((s -= 2) < 1) out.push_back({2, s});
-    else if ((s -= 1) < 2) out.push_back({2 - s, 1});
-    else out.push_back({0, 1 - (s - 2)});
+    if (s < 2)
+      out.push_back({s, 0});
+    else if ((s -= 2) < 1)
+      out.push_back({2, s});
+    else if ((s -= 1) < 2)
+      out.push_back({2 - s, 1});
+    else
+      out.push_back({0, 1 - (s - 2)});
   }
   return out;
 }
@@ -131,7 +133,8 @@ std::vector<Hierarchy_event> alternating_events(std::size_t n, bool insert) {
 
 // Appends to every shape the points of the inserted vertices: the midpoints
 // of their neighbours at insertion.
-std::vector<Polygon_2d> with_inserted_points(std::vector<Polygon_2d> shapes, const std::vector<Hierarchy_event>& events) {
+std::vector<Polygon_2d> with_inserted_points(std::vector<Polygon_2d> shapes,
+                                             const std::vector<Hierarchy_event>& events) {
   for (const Hierarchy_event& e : events)
     if (e.kind == Hierarchy_event::Kind::insert)
       for (Polygon_2d& shape : shapes) {
@@ -162,7 +165,9 @@ std::vector<Polygon_2d> pentagon_shapes() {
   return with_inserted_points({regular, bent}, pentagon_events());
 }
 
-Numeric_hierarchy pentagon_hierarchy() { return Numeric_hierarchy(derive_topology(5, pentagon_events()), pentagon_shapes()); }
+Numeric_hierarchy pentagon_hierarchy() {
+  return Numeric_hierarchy(derive_topology(5, pentagon_events()), pentagon_shapes());
+}
 
 // The shapes of `h` restricted to the input vertices.
 Polygon_2d input_points(const Numeric_hierarchy& h, std::size_t s) {
@@ -354,8 +359,7 @@ TEST(TriangleBlend, AnglesNearPiDoNotCancel) {
   const double angle = blend_triangle(2, w, c).angle;
   EXPECT_NEAR(std::abs(angle), pi, 1e-12) << "the naive mean would be 0";
   const double w2[2] = {0.25, 0.75};  // ref = shape 1, at pi - 0.01
-  EXPECT_NEAR(blend_triangle(2, w2, c).angle, c.angle[1] + 0.25 * (c.angle[0] - c.angle[1] + 2 * pi),
-              1e-12);
+  EXPECT_NEAR(blend_triangle(2, w2, c).angle, c.angle[1] + 0.25 * (c.angle[0] - c.angle[1] + 2 * pi), 1e-12);
 }
 
 // ---- Blender ----------------------------------------------------------------------
@@ -416,7 +420,8 @@ TEST(Blender, EveryLevelOfAUnitWeightBlendIsThatShapesLevel) {
     EXPECT_EQ(lp.level, level);
     ASSERT_EQ(lp.ids, h.topology().polygon_at_level(level));
     for (std::size_t i = 0; i < lp.ids.size(); ++i)
-      EXPECT_LE(distance(lp.points[i], h.points(1)[lp.ids[i]]), tolerance) << "level " << level << " vertex " << lp.ids[i];
+      EXPECT_LE(distance(lp.points[i], h.points(1)[lp.ids[i]]), tolerance)
+          << "level " << level << " vertex " << lp.ids[i];
   }
   EXPECT_EQ(blender.blend_level(w, h.level_count()).ids.size(), 3u);
   const Level_polygon finest = blender.blend_level(w, 0);
@@ -583,8 +588,8 @@ TEST(TriangleBlend, FrameBlendIsLinearInTheBaseFrame) {
       for (double t : {0.0, 0.25, 0.5, 1.0}) {
         const internal::Frame_sample<double> samples[] = {{1 - t, ma.base, ma.apex_x, ma.apex_y, 0.0},
                                                           {t, mb.base, mb.apex_x, mb.apex_y, 1.0}};
-        const Blended_triangle out =
-            internal::blend_frame_samples(std::size_t{2}, [&](std::size_t s) { return samples[s]; }, 0.0);
+        const Blended_triangle out = internal::blend_frame_samples(
+            std::size_t{2}, [&](std::size_t s) { return samples[s]; }, 0.0);
         EXPECT_NEAR(out.shape.base, 2 * (1 - t) + 4 * t, 1e-14);
         EXPECT_NEAR(out.shape.apex.x, (1 - t) * a.x + t * 2 * b.x, 1e-14);
         EXPECT_NEAR(out.shape.apex.y, (1 - t) * a.y + t * 2 * b.y, 1e-14);
@@ -622,9 +627,10 @@ TEST(Blender, LinearBlendShrinksARotatingShapeTheHierarchicalOneDoesNot) {
     EXPECT_LT(linear, 0.995) << degrees << " degrees";
     EXPECT_NEAR(hierarchical, 1.0, 1e-9) << degrees << " degrees";
     if (degrees == 90)
-      std::printf("[ info     ] rotation by 90 degrees, t = 0.5: linear blend keeps %.1f%% of the area, "
-                  "hierarchical %.1f%%\n",
-                  100 * linear, 100 * hierarchical);
+      std::printf(
+          "[ info     ] rotation by 90 degrees, t = 0.5: linear blend keeps %.1f%% of the area, "
+          "hierarchical %.1f%%\n",
+          100 * linear, 100 * hierarchical);
   }
 }
 

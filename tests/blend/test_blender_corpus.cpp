@@ -3,14 +3,14 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/handover.h>
-#include <polyblend/blend/Blender.h>
 #include <polyblend/base/numbers.h>
-#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
+#include <polyblend/correspondence/resample.h>
+#include <polyblend/handover.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>
-#include <polyblend/correspondence/resample.h>
 
 #include <gtest/gtest.h>
 
@@ -30,9 +30,7 @@ using namespace polyblend_test;
 
 using Hierarchy = Compatible_hierarchy_2<Compatible_hierarchy_traits_2<Epick>>;
 
-std::vector<Epick::Point_2> to_points(const Polygon_2d& polygon) {
-  return polyblend_test::to_kernel<Epick>(polygon);
-}
+std::vector<Epick::Point_2> to_points(const Polygon_2d& polygon) { return polyblend_test::to_kernel<Epick>(polygon); }
 
 Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes,
                                     const Compatible_hierarchy_options& options = {}) {
@@ -45,7 +43,8 @@ Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes,
 const Numeric_hierarchy& corpus_hierarchy(const std::string& set) {
   static std::map<std::string, std::unique_ptr<Numeric_hierarchy>> cache;
   std::unique_ptr<Numeric_hierarchy>& h = cache[set];
-  if (!h) h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set))));
+  if (!h)
+    h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set))));
   return *h;
 }
 
@@ -123,11 +122,12 @@ TEST(ArticulatedMotion, ForearmKeepsItsLengthAndBendsHalfway) {
     options.triangle_blend = c.blend;
     const Polygon_2d hierarchical = blend(h, {0.5, 0.5}, false, options);
     const Polygon_2d linear = linear_blend(h, {0.5, 0.5});
-    std::printf("[ info     ] arm at t = 0.5, %s schedule, %s blend: forearm %.3f (hierarchical), %.3f (linear), of "
-                "10; bend %.1f degrees (hierarchical)\n",
-                c.schedule == Removal_schedule::greedy ? "greedy" : "rounds",
-                c.blend == Triangle_blend::frame ? "frame" : "paper", forearm(hierarchical), forearm(linear),
-                elbow_angle(hierarchical) * 180 / pi);
+    std::printf(
+        "[ info     ] arm at t = 0.5, %s schedule, %s blend: forearm %.3f (hierarchical), %.3f (linear), of "
+        "10; bend %.1f degrees (hierarchical)\n",
+        c.schedule == Removal_schedule::greedy ? "greedy" : "rounds",
+        c.blend == Triangle_blend::frame ? "frame" : "paper", forearm(hierarchical), forearm(linear),
+        elbow_angle(hierarchical) * 180 / pi);
     EXPECT_NEAR(forearm(hierarchical), 10.0, c.tolerance);
     EXPECT_NEAR(elbow_angle(hierarchical), bend / 2, 5 * pi / 180);
     EXPECT_LT(forearm(linear), 9.0);
@@ -179,8 +179,8 @@ TEST(BlendOrientation, HeartAndStarBlendUpright) {
     const Polygon_2d linear = linear_blend(h, w);
     const double turned = std::abs(rigid_fit(blend(h, w), linear).angle()) * 180 / pi;
     const double turned_paper = std::abs(rigid_fit(blend(h, w, false, paper), linear).angle()) * 180 / pi;
-    std::printf("[ info     ] heart and star at t = %.2f: turned %.2f degrees from the linear blend (paper: %.2f)\n",
-                t, turned, turned_paper);
+    std::printf("[ info     ] heart and star at t = %.2f: turned %.2f degrees from the linear blend (paper: %.2f)\n", t,
+                turned, turned_paper);
     EXPECT_LE(turned, 2.0) << "t = " << t;
   }
 }
@@ -278,8 +278,8 @@ TEST_P(Corpus_set, TenWeightMixesGiveFiniteOutput) {
     for (std::size_t s = 0; s < n; ++s) w[s] = 1.0 + ((mix + 3 * s) % 7) * (mix % 4);
     const Polygon_2d& out = blender.blend(w, mix % 2 == 1);
     ASSERT_EQ(out.size(), h.input_vertex_count());
-    EXPECT_TRUE(std::all_of(out.begin(), out.end(),
-                            [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
+    EXPECT_TRUE(
+        std::all_of(out.begin(), out.end(), [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
         << "mix " << mix;
     simple_hierarchical += simple(out);
     simple_linear += simple(linear_blend(h, w));

@@ -3,11 +3,11 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/handover.h>
-#include <polyblend/blend/Blender.h>
-#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/check_simple.h>
 #include <polyblend/base/shape_measures.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/handover.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include "blend/repair/Indexed_ring.h"  // private: the ring under test
 
 #include <gtest/gtest.h>
@@ -35,17 +35,18 @@ const Numeric_hierarchy& corpus_hierarchy(const std::string& set,
   std::unique_ptr<Numeric_hierarchy>& h = cache[{set, schedule}];
   Compatible_hierarchy_options options;
   options.schedule = schedule;
-  if (!h) h = std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set), options)));
+  if (!h)
+    h = std::make_unique<Numeric_hierarchy>(
+        make_numeric_hierarchy(Hierarchy(polyblend_test::load_set<Epick>(set), options)));
   return *h;
 }
 
 std::string describe(const Repair_report& r) {
   return "repair: " + std::to_string(r.base_vertices_pulled) + " base, " + std::to_string(r.detail_vertices_pulled) +
-         " detail vertices pulled, " + std::to_string(r.details_slid) + " slid, " +
-         std::to_string(r.drops_deferred) + " drops deferred, " +
-         std::to_string(r.deferred_drops_taken_over) + " taken over, " + std::to_string(r.drops_forced) +
-         " forced, pulled " + std::to_string(r.pull_toward_heaviest_shape) + " toward the heaviest shape" +
-         (r.root_degenerate ? ", flat root" : "");
+         " detail vertices pulled, " + std::to_string(r.details_slid) + " slid, " + std::to_string(r.drops_deferred) +
+         " drops deferred, " + std::to_string(r.deferred_drops_taken_over) + " taken over, " +
+         std::to_string(r.drops_forced) + " forced, pulled " + std::to_string(r.pull_toward_heaviest_shape) +
+         " toward the heaviest shape" + (r.root_degenerate ? ", flat root" : "");
 }
 
 bool same_bits(const Polygon_2d& a, const Polygon_2d& b) {
@@ -57,7 +58,8 @@ class Repair_corpus : public ::testing::TestWithParam<std::string> {};
 // The RMS distance between the points of a and b over a's bounding-box diagonal.
 double rms_distance_over_diagonal(const Polygon_2d& a, const Polygon_2d& b) {
   double sum = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i].x - b[i].x) * (a[i].x - b[i].x) + (a[i].y - b[i].y) * (a[i].y - b[i].y);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    sum += (a[i].x - b[i].x) * (a[i].x - b[i].x) + (a[i].y - b[i].y) * (a[i].y - b[i].y);
   return std::sqrt(sum / static_cast<double>(a.size())) / bounding_box_diagonal(a);
 }
 
@@ -87,9 +89,10 @@ TEST_P(Repair_corpus, EveryFrameOfA101FrameMorphIsSimple) {
     EXPECT_EQ(repaired.repair_report().repaired, !was_simple) << "frame " << k;
     needed_repair += repaired.repair_report().repaired;
   }
-  std::printf("[ info     ] %s: %d of 101 frames simple without repair, %d repaired, moved %.3f%% (RMS; worst "
-              "frame %.3f%%), farthest vertex %.2f%%\n",
-              GetParam().c_str(), plain_simple, needed_repair, 100 * moved, 100 * worst_moved, 100 * farthest);
+  std::printf(
+      "[ info     ] %s: %d of 101 frames simple without repair, %d repaired, moved %.3f%% (RMS; worst "
+      "frame %.3f%%), farthest vertex %.2f%%\n",
+      GetParam().c_str(), plain_simple, needed_repair, 100 * moved, 100 * worst_moved, 100 * farthest);
   EXPECT_LE(worst_moved, 0.01);
   EXPECT_LE(farthest, 0.05);
 }
@@ -107,13 +110,12 @@ TEST_P(Repair_corpus, SimpleFramesAreLeftUnchanged) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Sets, Repair_corpus, ::testing::ValuesIn(polyblend_test::corpus_sets()),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Sets, Repair_corpus, ::testing::ValuesIn(polyblend_test::corpus_sets()), [](const auto& info) {
+  std::string name = info.param;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+});
 
 // Paper Fig. 15: a blend of simple shapes that self-intersects, and the same
 // blend with repair, which is simple and differs from it.
@@ -129,9 +131,10 @@ TEST(Repair, SelfIntersectingBlendBecomesSimple) {
   EXPECT_TRUE(r.repaired);
   EXPECT_GT(r.base_vertices_pulled + r.detail_vertices_pulled, 0u);
   EXPECT_FALSE(same_bits(before, after));
-  std::printf("[ info     ] jet-spider at (0.5, 0.5): %zu base and %zu detail vertices pulled back, "
-              "%zu drops deferred\n",
-              r.base_vertices_pulled, r.detail_vertices_pulled, r.drops_deferred);
+  std::printf(
+      "[ info     ] jet-spider at (0.5, 0.5): %zu base and %zu detail vertices pulled back, "
+      "%zu drops deferred\n",
+      r.base_vertices_pulled, r.detail_vertices_pulled, r.drops_deferred);
 }
 
 // The repair changes a frame only near the edges that met: on the repaired
@@ -212,7 +215,8 @@ Random_blends blend_random_sets(bool size_restriction) {
       totals.forced += r.drops_forced > 0;
       totals.worst_pull = std::max(totals.worst_pull, r.pull_toward_heaviest_shape);
       totals.pull_sum += r.pull_toward_heaviest_shape;
-      totals.pulled_share_sum += static_cast<double>(r.vertices_pulled_toward_heaviest_shape) / static_cast<double>(out.size());
+      totals.pulled_share_sum +=
+          static_cast<double>(r.vertices_pulled_toward_heaviest_shape) / static_cast<double>(out.size());
       if (r.repaired)
         (r.drops_forced ? totals.forced_distance_sum : totals.other_distance_sum) +=
             relative_distance(plain.blend(w, mix % 2 == 1), out);
@@ -224,14 +228,15 @@ Random_blends blend_random_sets(bool size_restriction) {
 TEST(Repair, RandomSetsBlendToSimplePolygons) {
   for (bool size_restriction : {false, true}) {
     const Random_blends b = blend_random_sets(size_restriction);
-    std::printf("[ info     ] size restriction %s: %d random blends, %d needed repair, %d forced drops; "
-                "pull toward the heaviest shape: mean %.3g over those, worst %.3g, of %.0f%% of the vertices on "
-                "average; distance from the unrepaired "
-                "blend (RMS radii): mean %.3g with forced drops, %.3g without\n",
-                size_restriction ? "on" : "off", b.blends, b.repaired, b.forced,
-                b.forced ? b.pull_sum / b.forced : 0.0, b.worst_pull, b.forced ? 100 * b.pulled_share_sum / b.forced : 0.0,
-                b.forced ? b.forced_distance_sum / b.forced : 0.0,
-                b.repaired > b.forced ? b.other_distance_sum / (b.repaired - b.forced) : 0.0);
+    std::printf(
+        "[ info     ] size restriction %s: %d random blends, %d needed repair, %d forced drops; "
+        "pull toward the heaviest shape: mean %.3g over those, worst %.3g, of %.0f%% of the vertices on "
+        "average; distance from the unrepaired "
+        "blend (RMS radii): mean %.3g with forced drops, %.3g without\n",
+        size_restriction ? "on" : "off", b.blends, b.repaired, b.forced, b.forced ? b.pull_sum / b.forced : 0.0,
+        b.worst_pull, b.forced ? 100 * b.pulled_share_sum / b.forced : 0.0,
+        b.forced ? b.forced_distance_sum / b.forced : 0.0,
+        b.repaired > b.forced ? b.other_distance_sum / (b.repaired - b.forced) : 0.0);
     EXPECT_GT(b.repaired, 0);
     // Without inserted vertices the last resort is never needed; with them
     // it is, and this test covers it.
@@ -247,9 +252,10 @@ TEST(Repair, RandomSetsBlendToSimplePolygons) {
 // the output toward the heaviest shape, part of the way, and it is simple.
 TEST(Repair, UndroppableRefinementVertexPullsTowardTheHeaviestShape) {
   const std::string dir = polyblend_test::data_dir() + "/repair/forced-drop/";
-  const Numeric_hierarchy h = make_numeric_hierarchy(Hierarchy({polyblend_test::to_kernel<Epick>(read_poly(dir + "a.poly")),
-                                                                polyblend_test::to_kernel<Epick>(read_poly(dir + "b.poly"))},
-                                                               polyblend_test::greedy_schedule()));
+  const Numeric_hierarchy h =
+      make_numeric_hierarchy(Hierarchy({polyblend_test::to_kernel<Epick>(read_poly(dir + "a.poly")),
+                                        polyblend_test::to_kernel<Epick>(read_poly(dir + "b.poly"))},
+                                       polyblend_test::greedy_schedule()));
   const std::vector<double> w = {0.79048283710144462, 0.11343992014881224};
   Blender plain(h), repaired(h, Blender_options{true});
   ASSERT_FALSE(check_simple(plain.blend(w)).simple);

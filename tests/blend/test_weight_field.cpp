@@ -5,10 +5,10 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/handover.h>
-#include <polyblend/blend/Blender.h>
 #include <polyblend/base/Invalid_input.h>
+#include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Weight_field.h>
+#include <polyblend/handover.h>
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,6 @@
 #include <cstdlib>
 #include <new>
 #include <vector>
-
 
 namespace {
 

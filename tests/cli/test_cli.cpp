@@ -5,15 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
-#include <sys/wait.h>
 
 namespace {
 
@@ -151,7 +151,8 @@ TEST_F(Cli, HelpExitsZero) {
 
 TEST_F(Cli, BlendWritesTheInputVerticesInOrder) {
   for (const char* extension : {".poly", ".wkt", ".svg"}) {
-    const Outcome r = run("blend " + bird + " " + donkey + " --weights 0.3,0.7 -o " + path(std::string("b") + extension));
+    const Outcome r =
+        run("blend " + bird + " " + donkey + " --weights 0.3,0.7 -o " + path(std::string("b") + extension));
     ASSERT_EQ(r.code, 0) << r.output;
   }
   EXPECT_EQ(polyblend::read_poly(path("b.poly")).size(), 200u);
@@ -251,8 +252,8 @@ TEST_F(Cli, MorphWritesNumberedPngFramesAndAStrip) {
 }
 
 TEST_F(Cli, BlendWithASpecAndItsPictures) {
-  const Outcome r = run("blend --spec " + specs + "turkey-with-duck-head.json -o " + path("swap.poly") + " --groups-svg " +
-                        path("g.svg") + " --weights-svg " + path("w.svg"));
+  const Outcome r = run("blend --spec " + specs + "turkey-with-duck-head.json -o " + path("swap.poly") +
+                        " --groups-svg " + path("g.svg") + " --weights-svg " + path("w.svg"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(polyblend::read_poly(path("swap.poly")).size(), 250u);
   EXPECT_TRUE(well_formed_xml(file_text(path("g.svg"))));
@@ -295,7 +296,8 @@ TEST_F(Cli, ShapesAreReadByExtension) {
 }
 
 TEST_F(Cli, BlendCorrespondsShapesOfDifferentVertexCounts) {
-  const std::string star = write("star.wkt", "POLYGON ((0 3, 1 1, 3 1, 1.5 -0.5, 2 -3, 0 -1.5, -2 -3, -1.5 -0.5, -3 1, -1 1, 0 3))");
+  const std::string star =
+      write("star.wkt", "POLYGON ((0 3, 1 1, 3 1, 1.5 -0.5, 2 -3, 0 -1.5, -2 -3, -1.5 -0.5, -3 1, -1 1, 0 3))");
   const std::string square = write("square.poly", "4\n-2 -2\n2 -2\n2 2\n-2 2\n");
   const Outcome r = run("blend " + star + " " + square + " -w 0.5,0.5 -o " + path("out.poly"));
   EXPECT_EQ(r.code, 0) << r.output;
@@ -315,7 +317,8 @@ TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
   // This blend self-intersects on the hierarchy of the greedy schedule.
   ASSERT_EQ(run("blend " + shapes + " -w 0.5,0.5 --schedule greedy -o " + path("plain.poly")).code, 0);
   EXPECT_EQ(run("check " + path("plain.poly")).code, 1);
-  const Outcome repaired = run("blend " + shapes + " -w 0.5,0.5 --schedule greedy --repair -o " + path("repaired.poly"));
+  const Outcome repaired =
+      run("blend " + shapes + " -w 0.5,0.5 --schedule greedy --repair -o " + path("repaired.poly"));
   ASSERT_EQ(repaired.code, 0) << repaired.output;
   EXPECT_EQ(run("check " + path("repaired.poly")).code, 0);
   const Outcome morph = run("morph " + specs + "dog-to-duck-via-turkey.json --frames 21 --repair -o " + path("m.svg"));
@@ -327,8 +330,10 @@ TEST_F(Cli, RepairMakesASelfIntersectingBlendSimple) {
 
 TEST_F(Cli, RepairSaysWhenItTookTheLastResort) {
   const std::string set = data + "/repair/forced-drop/";
-  const Outcome r = run("blend " + set + "a.poly " + set + "b.poly -w 0.79048283710144462,0.11343992014881224 --repair "
-                        "--schedule greedy -o " + path("forced.poly"));
+  const Outcome r = run("blend " + set + "a.poly " + set +
+                        "b.poly -w 0.79048283710144462,0.11343992014881224 --repair "
+                        "--schedule greedy -o " +
+                        path("forced.poly"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "1 refinement vertices could not be dropped at their levels\n")) << r.output;
   EXPECT_TRUE(contains(r.output, "% toward the heaviest shape to make it simple")) << r.output;
@@ -360,7 +365,7 @@ TEST_F(Cli, ResampleAnchorsOfEveryShapeLandOnOneIndex) {
   ASSERT_EQ(r.code, 0) << r.output;
   const polyblend::Polygon_2d inputs[] = {polyblend::read_poly(bird), polyblend::read_poly(donkey)};
   const polyblend::Polygon_2d outputs[] = {polyblend::read_poly(path("out/mdi-bird.poly")),
-                                          polyblend::read_poly(path("out/mdi-donkey.poly"))};
+                                           polyblend::read_poly(path("out/mdi-donkey.poly"))};
   for (std::size_t k = 0; k < anchors[0].size(); ++k) {
     std::vector<std::ptrdiff_t> at;
     for (std::size_t s = 0; s < 2; ++s) {
@@ -398,7 +403,8 @@ TEST_F(Cli, ResampleRefusesBadAnchorsWithExitTwo) {
     std::string keep;
     std::string expected;
   } cases[] = {
-      {"--keep 0:0,50,x --keep 1:1,2,3", "--keep: '0:0,50,x': expected SHAPE:I,J,... of indices counted from 0, found 'x'"},
+      {"--keep 0:0,50,x --keep 1:1,2,3",
+       "--keep: '0:0,50,x': expected SHAPE:I,J,... of indices counted from 0, found 'x'"},
       {"--keep 0,50 --keep 1:1,2", "--keep: '0,50': expected SHAPE:I,J,... (no ':')"},
       {"--keep 0:0,50 --keep 0:1,2", "--keep: '0:1,2': shape 0 has anchors already"},
       {"--keep 0:0,50 --keep 2:1,2", "there is no shape 2 among the 2 inputs"},

@@ -3,10 +3,10 @@
 #include "test_support.h"
 #include "view_server.h"
 
-#include <polyblend/handover.h>
+#include <polyblend/base/check_simple.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Weight_field.h>
-#include <polyblend/base/check_simple.h>
+#include <polyblend/handover.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/poly.h>
 
@@ -64,7 +64,8 @@ polyblend::Morph_options greedy() {
 }
 
 // The library's own hierarchy of a session's shapes.
-polyblend::Numeric_hierarchy library_hierarchy(const Spec_morph& session, const polyblend::Morph_options& options = {}) {
+polyblend::Numeric_hierarchy library_hierarchy(const Spec_morph& session,
+                                               const polyblend::Morph_options& options = {}) {
   const auto kernel_shapes = polyblend::kernel_points(session.shapes());
   return polyblend::make_numeric_hierarchy(polyblend::Compatible_hierarchy_2<>(kernel_shapes, options.construction));
 }
@@ -241,7 +242,8 @@ TEST_F(View_server_set, RequestsForAnotherHostAreRefused) {
 
 TEST(View_server, LoopbackAddresses) {
   using polyblend::cli::is_loopback_address;
-  for (const char* local : {"127.0.0.1", "127.1.2.3", "::1", "::ffff:127.0.0.1"}) EXPECT_TRUE(is_loopback_address(local)) << local;
+  for (const char* local : {"127.0.0.1", "127.1.2.3", "::1", "::ffff:127.0.0.1"})
+    EXPECT_TRUE(is_loopback_address(local)) << local;
   for (const char* remote : {"10.0.0.1", "192.168.1.2", "::ffff:10.0.0.1", "1127.0.0.1", "fe80::1", ""})
     EXPECT_FALSE(is_loopback_address(remote)) << remote;
 }

@@ -159,15 +159,18 @@ TEST(Corresponding_outlines, AlignsInPlaceWhereTheShapesAre) {
   EXPECT_LT(distance(out[1][0], {out[0][0].x + 3, out[0][0].y - 2}), perimeter / 512);
   const auto kept_area = [](const std::vector<Polygon_2d>& o) {
     Polygon_2d mid;
-    for (std::size_t i = 0; i < o[0].size(); ++i) mid.push_back({0.5 * (o[0][i].x + o[1][i].x), 0.5 * (o[0][i].y + o[1][i].y)});
+    for (std::size_t i = 0; i < o[0].size(); ++i)
+      mid.push_back({0.5 * (o[0][i].x + o[1][i].x), 0.5 * (o[0][i].y + o[1][i].y)});
     return signed_area(mid) / (0.5 * (signed_area(o[0]) + signed_area(o[1])));
   };
   Correspondence_options turning;
   turning.align_in_place = false;
   const double in_place = kept_area(corresponding_outlines(pair, 200));
   const double by_turning = kept_area(corresponding_outlines(pair, 200, turning));
-  std::printf("[ info     ] bird and donkey, linear blend at 0.5: %.0f%% of the mean area aligned in place, %.0f%% by "
-              "the turning function\n", 100 * in_place, 100 * by_turning);
+  std::printf(
+      "[ info     ] bird and donkey, linear blend at 0.5: %.0f%% of the mean area aligned in place, %.0f%% by "
+      "the turning function\n",
+      100 * in_place, 100 * by_turning);
   EXPECT_GT(in_place, 0.75);
 }
 

@@ -1,5 +1,5 @@
-#include <polyblend/correspondence/Turning_function_2.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/correspondence/Turning_function_2.h>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,6 @@
 using namespace polyblend;
 
 namespace {
-
 
 // Transforms that are exact in double precision leave bit-identical turning
 // functions (up to a constant angle), so the distance is 0 up to rounding of
@@ -293,7 +292,8 @@ TEST(TurningDistance, UnitSquareAgainstEquilateralTriangle) {
   const double expected = pi / 6.0 * std::sqrt(23.0 / 12.0);
   EXPECT_NEAR(turning_function_distance(unit_square, triangle), expected, 1e-12);
   EXPECT_NEAR(turning_function_distance(triangle, unit_square), expected, 1e-12);
-  EXPECT_NEAR(polyblend::testing::turning_function_distance_brute_force(unit_square, triangle).distance, expected, 1e-12);
+  EXPECT_NEAR(polyblend::testing::turning_function_distance_brute_force(unit_square, triangle).distance, expected,
+              1e-12);
 }
 
 TEST(TurningDistance, ZeroForExactlySimilarCopies) {
@@ -380,8 +380,8 @@ TEST(TurningDistance, FastMatchesBruteForceOverManyBlocksOfEvents) {
     bool crowd;
   };
   std::mt19937 random(2);
-  for (const Round& round : {Round{160, 130, false}, Round{150, 140, false}, Round{160, 130, true},
-                             Round{300, 280, true}}) {
+  for (const Round& round :
+       {Round{160, 130, false}, Round{150, 140, false}, Round{160, 130, true}, Round{300, 280, true}}) {
     const auto make = [&](std::size_t size) {
       return round.crowd ? crowded_star_polygon(size, random) : star_polygon(size, random);
     };
@@ -409,8 +409,7 @@ TEST(TurningDistance, TriangleInequality) {
     const Polygon_2d P = random_star_polygon(random);
     const Polygon_2d Q = random_star_polygon(random);
     const Polygon_2d R = random_star_polygon(random);
-    EXPECT_LE(turning_function_distance(P, R),
-              turning_function_distance(P, Q) + turning_function_distance(Q, R) + 1e-9)
+    EXPECT_LE(turning_function_distance(P, R), turning_function_distance(P, Q) + turning_function_distance(Q, R) + 1e-9)
         << "round " << round;
   }
 }

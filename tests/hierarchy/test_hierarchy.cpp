@@ -2,10 +2,10 @@
 // the selection rule against a brute-force reference, random sets and the corpus.
 #include "test_support.h"
 
-#include <polyblend/handover.h>
-#include <polyblend/io/hierarchy_json.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
+#include <polyblend/io/hierarchy_json.h>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +24,8 @@ constexpr std::size_t none = Hierarchy_triangle::no_parent;
 
 // The reference removability: the polygon without v, in every shape, is
 // simple with the orientation it had (CGAL's own tests).
-bool removable_by_reference(const std::vector<std::vector<Point>>& before, const std::vector<std::vector<Point>>& after) {
+bool removable_by_reference(const std::vector<std::vector<Point>>& before,
+                            const std::vector<std::vector<Point>>& after) {
   for (std::size_t s = 0; s < before.size(); ++s)
     if (!CGAL::is_simple_2(after[s].begin(), after[s].end(), Epick()) ||
         CGAL::orientation_2(after[s].begin(), after[s].end(), Epick()) !=
@@ -99,9 +100,8 @@ TEST(Construction, EqualAngleVectorsShareALevel) {
   const std::vector<Point> square{Point(0, 0), Point(1, 0), Point(2, 0), Point(2, 1),
                                   Point(2, 2), Point(1, 2), Point(0, 2), Point(0, 1)};
   const Hierarchy h({square});
-  const std::vector<Hierarchy_triangle> expected{
-      {0, {{7, 1}}, 1, 4}, {2, {{1, 3}}, 1, 4}, {4, {{3, 5}}, 1, 5}, {6, {{5, 7}}, 1, 5},
-      {1, {{7, 3}}, 2, 5}, {3, {{7, 5}}, 3, none}};
+  const std::vector<Hierarchy_triangle> expected{{0, {{7, 1}}, 1, 4}, {2, {{1, 3}}, 1, 4}, {4, {{3, 5}}, 1, 5},
+                                                 {6, {{5, 7}}, 1, 5}, {1, {{7, 3}}, 2, 5}, {3, {{7, 5}}, 3, none}};
   EXPECT_EQ(h.topology().triangles(), expected);
   EXPECT_EQ(h.level_count(), 3);
   EXPECT_EQ(h.topology().polygon_at_level(1), (std::vector<Vertex_id>{1, 3, 5, 7}));
@@ -161,8 +161,8 @@ TEST(Construction, ForcedRefinementCutsACorner) {
   const Hierarchy h(set, without_size_restriction());
   ASSERT_GE(h.statistics().forced_refinements, 1u);
   const auto& events = h.topology().events();
-  const auto first_insert = std::find_if(events.begin(), events.end(),
-                                         [](const Hierarchy_event& e) { return e.kind == Hierarchy_event::Kind::insert; });
+  const auto first_insert = std::find_if(
+      events.begin(), events.end(), [](const Hierarchy_event& e) { return e.kind == Hierarchy_event::Kind::insert; });
   ASSERT_NE(first_insert, events.end());
   // Just before the cut, every alive vertex is blocked in some shape.
   const int level = first_insert->level;
@@ -277,7 +277,8 @@ TEST(Construction, RoundsShortenTheChainsOfParents) {
   for (const std::string& name : small_corpus_sets()) {
     const auto set = load_set<Epick>(name);
     const Hierarchy rounds(set), paper(set, greedy_schedule());
-    const std::size_t chain = parent_chain_length(rounds.topology()), paper_chain = parent_chain_length(paper.topology());
+    const std::size_t chain = parent_chain_length(rounds.topology()),
+                      paper_chain = parent_chain_length(paper.topology());
     std::printf("[ info     ] %s: %d levels, chains up to %zu (greedy: %d levels, chains up to %zu)\n", name.c_str(),
                 rounds.level_count(), chain, paper.level_count(), paper_chain);
     EXPECT_LE(10 * rounds.level_count(), paper.level_count()) << name;
@@ -324,12 +325,11 @@ TEST_P(Corpus, SameInputGivesByteIdenticalJson) {
   EXPECT_EQ(json_of(Hierarchy(set)), json_of(Hierarchy(set)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Sets, Corpus, ::testing::ValuesIn(corpus_sets()),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Sets, Corpus, ::testing::ValuesIn(corpus_sets()), [](const auto& info) {
+  std::string name = info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+});
 
 TEST(Construction, CapOnCreatedVerticesGivesAClearError) {
   CGAL::Random random(9);

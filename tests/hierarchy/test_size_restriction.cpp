@@ -43,7 +43,8 @@ TEST(Size_restriction, ThresholdsNeverDecrease) {
     for (const char* set : {"paper-bird-donkey-n200", "animals-fa-fish-dove-crow-n200", "letters-M-5fonts-n120"})
       expect_monotone_thresholds(load_set<Epick>(set), schedule);
     CGAL::Random random(4);
-    for (int round = 0; round < 50; ++round) expect_monotone_thresholds(random_set<Epick>(3, 10 + round, random), schedule);
+    for (int round = 0; round < 50; ++round)
+      expect_monotone_thresholds(random_set<Epick>(3, 10 + round, random), schedule);
   }
 }
 
@@ -54,8 +55,9 @@ TEST(Size_restriction, StronglyDifferentShapesGetMoreTriangles) {
     const Hierarchy on(shapes, with_size_restriction(true)), off(shapes, with_size_restriction(false));
     EXPECT_GT(on.statistics().d_max, 0.2) << set;
     EXPECT_GT(on.topology().triangles().size(), off.topology().triangles().size()) << set;
-    EXPECT_EQ(on.topology().triangles().size(), off.topology().triangles().size() + on.statistics().size_refinement_vertices +
-                                                    on.statistics().forced_refinement_vertices - off.statistics().forced_refinement_vertices)
+    EXPECT_EQ(on.topology().triangles().size(),
+              off.topology().triangles().size() + on.statistics().size_refinement_vertices +
+                  on.statistics().forced_refinement_vertices - off.statistics().forced_refinement_vertices)
         << set;
     EXPECT_LE(on.statistics().size_refinement_vertices,
               static_cast<std::size_t>(std::round(shapes[0].size() * on.statistics().d_max)))

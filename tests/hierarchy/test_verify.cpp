@@ -3,8 +3,8 @@
 #include "test_support.h"
 
 #include <polyblend/handover.h>
-#include <polyblend/io/hierarchy_json.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
+#include <polyblend/io/hierarchy_json.h>
 
 #include <CGAL/Gmpq.h>
 #include <gtest/gtest.h>
@@ -190,8 +190,7 @@ TEST(Json, RoundTripIsExact) {
 // a rational and reads it back exactly; the inexact kernel refuses it.
 TEST(Json, ExactKernelWritesRationalsAndReadsThemBack) {
   using EPoint = Epeck::Point_2;
-  const std::vector<EPoint> points{EPoint(0, 0), EPoint(1, 0), EPoint(1, 1), EPoint(0, 1),
-                                   EPoint(Epeck::FT(1) / 3, 0)};
+  const std::vector<EPoint> points{EPoint(0, 0), EPoint(1, 0), EPoint(1, 1), EPoint(0, 1), EPoint(Epeck::FT(1) / 3, 0)};
   const std::vector<Hierarchy_event> events{Hierarchy_event::insertion(4, 0, 1, 1), Hierarchy_event::removal(1, 1),
                                             Hierarchy_event::removal(4, 2)};
   const Compatible_hierarchy_2<Epeck_hierarchy_traits> h(derive_topology(4, events), {points});
@@ -235,23 +234,30 @@ TEST(Json, ImportNamesTheBadField) {
   EXPECT_NE(import_error("[1]").find("expected a JSON object"), std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "polyblend.hierarchy", "other")).find("format"), std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "\"version\": 1", "\"version\": 2")).find("version"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"vertex\": 0", "\"vertex\": 9")).find("events[0].vertex"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"vertex\": 0", "\"vertex\": \"a\"")).find("events[0].vertex"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"op\": \"remove\"", "\"op\": \"move\"")).find("events[0].op"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"parent\": 1", "\"parent\": 7")).find("triangles[0].parent"), std::string::npos);
+  EXPECT_NE(import_error(replaced(valid_json, "\"vertex\": 0", "\"vertex\": 9")).find("events[0].vertex"),
+            std::string::npos);
+  EXPECT_NE(import_error(replaced(valid_json, "\"vertex\": 0", "\"vertex\": \"a\"")).find("events[0].vertex"),
+            std::string::npos);
+  EXPECT_NE(import_error(replaced(valid_json, "\"op\": \"remove\"", "\"op\": \"move\"")).find("events[0].op"),
+            std::string::npos);
+  EXPECT_NE(import_error(replaced(valid_json, "\"parent\": 1", "\"parent\": 7")).find("triangles[0].parent"),
+            std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "[1, 1]", "[1, \"x\"]")).find("points[0][2][1]"), std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "[1, 1]", "[1]")).find("points[0][2]"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"vertex_count\": 4", "\"vertex_count\": 1000000000")).find("vertex_count"),
-            std::string::npos);
+  EXPECT_NE(
+      import_error(replaced(valid_json, "\"vertex_count\": 4", "\"vertex_count\": 1000000000")).find("vertex_count"),
+      std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "\"root\": 1", "\"root\": 0")).find("root"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"level\": 1}]", "\"level\": -3}]")).find("events[0].level"), std::string::npos);
+  EXPECT_NE(import_error(replaced(valid_json, "\"level\": 1}]", "\"level\": -3}]")).find("events[0].level"),
+            std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "[1, 1]", "[\"1/0\", 1]")).find("rational"), std::string::npos);
 }
 
 TEST(Json, ImportedRulesAreLeftToTheVerifier) {
   std::istringstream in(replaced(valid_json, "\"parent\": 1}", "\"parent\": 0}"));
   const Hierarchy_document doc = read_hierarchy_json(in, "h.json");
-  const Verification_result r = verify_hierarchy<Epick_hierarchy_traits>(doc.topology, points_of<Epick_hierarchy_traits>(doc));
+  const Verification_result r =
+      verify_hierarchy<Epick_hierarchy_traits>(doc.topology, points_of<Epick_hierarchy_traits>(doc));
   EXPECT_FALSE(r);
   std::istringstream good(valid_json);
   const Hierarchy_document ok = read_hierarchy_json(good, "h.json");

@@ -3,9 +3,9 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
-#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Weight_field.h>
+#include <polyblend/handover.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/shape_file.h>
@@ -85,7 +85,8 @@ TEST(BlendSpec, ShapesMayBeWktOrSvg) {
   // SVG's y axis points down; the reader turns it up.
   for (std::size_t i = 0; i < horse.size(); ++i)
     d << (i == 0 ? "M " : " L ") << format_double(horse[i].x) << " " << format_double(-horse[i].y);
-  std::ofstream(dir / "horse.svg") << "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"" << d.str() << " Z\"/></svg>\n";
+  std::ofstream(dir / "horse.svg") << "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"" << d.str()
+                                   << " Z\"/></svg>\n";
   Json spec = valid_spec();
   spec["shapes"][1] = (dir / "cat.wkt").string();
   spec["shapes"][2] = (dir / "horse.svg").string();

@@ -3,9 +3,9 @@
 #include "test_support.h"
 
 #include <polyblend/base/Error.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_path.h>
-#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 
@@ -153,7 +153,8 @@ std::vector<Point> cgal_outer_contour(const std::string& path) {
     count = std::stoul(tokens[at++]);
   }
   std::vector<Point> out;
-  for (std::size_t i = 0; i < count; ++i, at += 2) out.emplace_back(cgal_number(tokens[at]), cgal_number(tokens[at + 1]));
+  for (std::size_t i = 0; i < count; ++i, at += 2)
+    out.emplace_back(cgal_number(tokens[at]), cgal_number(tokens[at + 1]));
   return out;
 }
 

@@ -2,8 +2,8 @@
 // the vertices it produces, and errors that name the position and the reason.
 #include "test_geometry.h"
 
-#include <polyblend/io/svg_path.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -22,14 +23,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 using namespace polyblend;
 using namespace polyblend_test;
 
 namespace {
-
 
 Polygon_2d wkt(const std::string& text) {
   std::istringstream in(text);
@@ -66,8 +65,7 @@ std::string svg_error(const std::string& d, const Svg_path_options& options = sv
 }
 
 std::string temporary_file(const std::string& name, const std::string& text) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
+  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name)).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

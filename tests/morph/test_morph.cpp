@@ -3,8 +3,8 @@
 #include "test_support.h"
 
 #include <polyblend/base/check_simple.h>
-#include <polyblend/handover.h>
 #include <polyblend/correspondence/resample.h>
+#include <polyblend/handover.h>
 #include <polyblend/io/shape_file.h>
 #include <polyblend/morph.h>
 
@@ -24,9 +24,7 @@ Polygon_2d engine_blend(const std::vector<Polygon_2d>& shapes, const std::vector
   return blend(make_numeric_hierarchy(Compatible_hierarchy_2<>(kernel_points(shapes))), weights);
 }
 
-std::vector<Polygon_2d> corpus_shapes(const std::string& set) {
-  return read_shape_files(set_files(set));
-}
+std::vector<Polygon_2d> corpus_shapes(const std::string& set) { return read_shape_files(set_files(set)); }
 
 struct Plain_point {
   float x, y;
@@ -45,7 +43,8 @@ TEST(Front_door, BlendShapesTakesAnyPointTypeAndIsTheEnginesBlend) {
   for (const Polygon_2d& shape : shapes) {
     cgal.emplace_back(), arrays.emplace_back(), pairs.emplace_back();
     for (const Point_2d& p : shape)
-      cgal.back().push_back(Epick::Point_2(p.x, p.y)), arrays.back().push_back({p.x, p.y}), pairs.back().push_back({p.x, p.y});
+      cgal.back().push_back(Epick::Point_2(p.x, p.y)), arrays.back().push_back({p.x, p.y}),
+          pairs.back().push_back({p.x, p.y});
   }
   EXPECT_EQ(blend_shapes(cgal, weights), expected);
   EXPECT_EQ(blend_shapes(arrays, weights), expected);
@@ -58,7 +57,8 @@ TEST(Front_door, BlendShapesTakesAnyPointTypeAndIsTheEnginesBlend) {
   }
   EXPECT_EQ(blend_shapes(exact, weights), expected);
   // An accessor of one's own: a point type of floats, scaled on the way in.
-  const std::vector<std::vector<Plain_point>> floats{{{0, 0}, {4, 0}, {4, 3}, {0, 3}}, {{0, 0}, {2, 0}, {2, 5}, {0, 5}}};
+  const std::vector<std::vector<Plain_point>> floats{{{0, 0}, {4, 0}, {4, 3}, {0, 3}},
+                                                     {{0, 0}, {2, 0}, {2, 5}, {0, 5}}};
   const Polygon_2d doubled = blend_shapes(floats, {1, 0}, [](const Plain_point& p) {
     return Point_2d{2.0 * p.x, 2.0 * p.y};
   });

@@ -15,15 +15,15 @@
 // Prints the counts and every violation; exit 1 when there is one.
 #include "test_support.h"
 
-#include <polyblend/handover.h>
-#include <polyblend/blend/Blender.h>
 #include <polyblend/base/check_simple.h>
+#include <polyblend/blend/Blender.h>
+#include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <chrono>
-#include <optional>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 using namespace polyblend;
@@ -48,7 +48,8 @@ bool finite(const Polygon_2d& polygon) {
 }
 
 template <class K>
-std::vector<std::vector<typename K::Point_2>> scaled(const std::vector<std::vector<Epick::Point_2>>& set, double factor) {
+std::vector<std::vector<typename K::Point_2>> scaled(const std::vector<std::vector<Epick::Point_2>>& set,
+                                                     double factor) {
   std::vector<std::vector<typename K::Point_2>> out;
   for (const auto& shape : set) {
     out.emplace_back();
@@ -59,7 +60,8 @@ std::vector<std::vector<typename K::Point_2>> scaled(const std::vector<std::vect
 
 // Sets scaled beyond the blend's range (limits.h) are refused by the numeric
 // hierarchy, which is counted, not a violation.
-void check_blends(const Compatible_hierarchy_2<>& h, CGAL::Random& random, Tally& tally, unsigned seed, std::size_t set) {
+void check_blends(const Compatible_hierarchy_2<>& h, CGAL::Random& random, Tally& tally, unsigned seed,
+                  std::size_t set) {
   std::optional<Numeric_hierarchy> numeric;
   try {
     numeric.emplace(make_numeric_hierarchy(h));
@@ -78,7 +80,8 @@ void check_blends(const Compatible_hierarchy_2<>& h, CGAL::Random& random, Tally
     const Repair_report& report = blender.repair_report();
     tally.repaired += report.repaired;
     tally.repaired_simple += report.repaired && report.simple;
-    if (report.simple != check_simple(out).simple) violation(tally, seed, set, "repair report disagrees with check_simple");
+    if (report.simple != check_simple(out).simple)
+      violation(tally, seed, set, "repair report disagrees with check_simple");
     if (!report.simple) violation(tally, seed, set, "repaired blend not simple");
   }
 }
@@ -122,10 +125,11 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t set = 0; set < sets; ++set) check_set(random, tally, seed, set);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("sets %zu: verified %zu (exact kernel %zu), refused by the construction %zu, "
-              "not simple after scaling %zu; beyond the blend range %zu, blends %zu, "
-              "repaired %zu of which simple %zu; violations %zu; %.0f s\n",
-              tally.sets, tally.verified, tally.verified_exact, tally.refused, tally.rounded_invalid, tally.beyond_blend_range, tally.blends, tally.repaired,
-              tally.repaired_simple, tally.violations, seconds);
+  std::printf(
+      "sets %zu: verified %zu (exact kernel %zu), refused by the construction %zu, "
+      "not simple after scaling %zu; beyond the blend range %zu, blends %zu, "
+      "repaired %zu of which simple %zu; violations %zu; %.0f s\n",
+      tally.sets, tally.verified, tally.verified_exact, tally.refused, tally.rounded_invalid, tally.beyond_blend_range,
+      tally.blends, tally.repaired, tally.repaired_simple, tally.violations, seconds);
   return tally.violations == 0 ? 0 : 1;
 }

@@ -5,10 +5,10 @@
 #include "test_support.h"
 
 #include <polyblend/handover.h>
+#include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
 
@@ -73,7 +73,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 TEST(Hostile_poly, BinaryGarbageIsShownEscapedOnOneLine) {
   const std::string message = poly_refusal("\xff\xd8\xff\xe0\x10JFIF\r\n\x7f");
-  EXPECT_EQ(message, "s.poly:1: expected the vertex count (a non-negative integer), found '\\xff\\xd8\\xff\\xe0\\x10JFIF'");
+  EXPECT_EQ(message,
+            "s.poly:1: expected the vertex count (a non-negative integer), found '\\xff\\xd8\\xff\\xe0\\x10JFIF'");
   EXPECT_TRUE(one_line(message));
 }
 
@@ -89,7 +90,8 @@ TEST(Hostile_poly, CountsThatAreNotPlainNonNegativeIntegers) {
 }
 
 TEST(Hostile_poly, NumbersBeyondTheRangeOfDoubles) {
-  EXPECT_EQ(poly_refusal("3\n0 0\n1e400 0\n0 1\n"), "s.poly:3: vertex 1: the number '1e400' is out of the range of doubles");
+  EXPECT_EQ(poly_refusal("3\n0 0\n1e400 0\n0 1\n"),
+            "s.poly:3: vertex 1: the number '1e400' is out of the range of doubles");
   EXPECT_EQ(poly_refusal("3\n0 0\n1 -1e-400\n0 1\n"),
             "s.poly:3: vertex 1: the number '-1e-400' is out of the range of doubles");
 }
@@ -110,8 +112,9 @@ TEST(Hostile_poly, ZeroVerticesReadButRefusedAsAShape) {
 
 TEST(Hostile_shapes, CollinearAtEveryScale) {
   for (const double scale : {1e-300, 1.0, 1e300})
-    EXPECT_EQ(invalid_reason({{Point(0, 0), Point(scale, scale), Point(3 * scale, 3 * scale), Point(2 * scale, 2 * scale)}}),
-              "has zero area: all its vertices are collinear");
+    EXPECT_EQ(
+        invalid_reason({{Point(0, 0), Point(scale, scale), Point(3 * scale, 3 * scale), Point(2 * scale, 2 * scale)}}),
+        "has zero area: all its vertices are collinear");
 }
 
 TEST(Hostile_shapes, PinchedAtAVertex) {
@@ -122,7 +125,8 @@ TEST(Hostile_shapes, PinchedAtAVertex) {
 
 TEST(Hostile_shapes, EdgesOverlappingAlongALine) {
   // The edge (3, 0)-(1, 0) runs back along the edge (0, 0)-(2, 0).
-  const std::vector<Point> overlapping{Point(0, 0), Point(2, 0), Point(2, 1), Point(3, 1), Point(3, 0), Point(1, 0), Point(1, -1)};
+  const std::vector<Point> overlapping{Point(0, 0), Point(2, 0), Point(2, 1), Point(3, 1),
+                                       Point(3, 0), Point(1, 0), Point(1, -1)};
   EXPECT_EQ(invalid_reason({overlapping}), "is not a simple polygon: two of its edges cross or touch");
 }
 
@@ -135,7 +139,8 @@ TEST(Hostile_json, WrongTypesNameTheField) {
             "h.json: shape_count: expected a non-negative integer (shape count)");
   EXPECT_EQ(json_refusal(replaced(good, "\"shape_count\": 1", "\"shape_count\": 1.5")),
             "h.json: shape_count: expected a non-negative integer (shape count)");
-  EXPECT_EQ(json_refusal(replaced(good, "\"events\":", "\"events\": {}, \"old_events\":")), "h.json: events: expected an array");
+  EXPECT_EQ(json_refusal(replaced(good, "\"events\":", "\"events\": {}, \"old_events\":")),
+            "h.json: events: expected an array");
   EXPECT_EQ(json_refusal(replaced(good, "{\"op\":\"remove\",\"vertex\":2,\"level\":1}", "[0]")),
             "h.json: events[0]: expected an object");
   EXPECT_EQ(json_refusal(replaced(good, "\"base\":[1,3]", "\"base\":[1,3,2]")),
@@ -171,7 +176,8 @@ TEST(Hostile_json, AbsurdCounts) {
 TEST(Hostile_json, CoordinatesBeyondTheRangeOfDoubles) {
   const std::string good = pentagon_json();
   EXPECT_EQ(json_refusal(replaced(good, "[4.0,0.0]", "[4e999,0.0]")),
-            "h.json: a number is beyond the range of doubles ([json.exception.out_of_range.406] number overflow parsing '4e999')");
+            "h.json: a number is beyond the range of doubles ([json.exception.out_of_range.406] number overflow "
+            "parsing '4e999')");
   // Rationals are exact, whatever the size of their parts: one of 400 digits over
   // one of 400 digits reads as 1, one of 400 digits over 1 is too large.
   const std::string huge(400, '9');
@@ -183,10 +189,11 @@ TEST(Hostile_json, CoordinatesBeyondTheRangeOfDoubles) {
 }
 
 TEST(Hostile_json, SpecNumbersBeyondTheRangeOfDoubles) {
-  EXPECT_EQ(refusal("{\"format\": \"polyblend.blend\", \"sigma\": -1e999}",
-                    [](std::istream& in) { read_blend_spec(in, "s.json"); }),
-            "s.json: a number is beyond the range of doubles ([json.exception.out_of_range.406] number overflow parsing "
-            "'-1e999')");
+  EXPECT_EQ(
+      refusal("{\"format\": \"polyblend.blend\", \"sigma\": -1e999}",
+              [](std::istream& in) { read_blend_spec(in, "s.json"); }),
+      "s.json: a number is beyond the range of doubles ([json.exception.out_of_range.406] number overflow parsing "
+      "'-1e999')");
 }
 
 TEST(Hostile_json, CyclesInParentsAreInvalid) {
@@ -204,12 +211,14 @@ TEST(Hostile_json, CyclesInParentsAreInvalid) {
 // recursive copy of the tree.
 TEST(Hostile_json, DeepNestingIsRefusedBeforeParsing) {
   const std::size_t depth = 1000000;
-  EXPECT_EQ(json_refusal(std::string(depth, '[') + std::string(depth, ']')), "h.json:1: nested more than 64 levels deep");
-  const std::string nested_points =
-      replaced(pentagon_json(), "\"points\": [", "\"points\": [" + std::string(depth, '[') + std::string(depth, ']') + ",");
+  EXPECT_EQ(json_refusal(std::string(depth, '[') + std::string(depth, ']')),
+            "h.json:1: nested more than 64 levels deep");
+  const std::string nested_points = replaced(pentagon_json(), "\"points\": [",
+                                             "\"points\": [" + std::string(depth, '[') + std::string(depth, ']') + ",");
   EXPECT_EQ(json_refusal(nested_points), "h.json:8: nested more than 64 levels deep");
   // Brackets in strings do not count.
-  EXPECT_EQ(json_refusal(replaced(pentagon_json(), "\"version\": 1", "\"version\": 1, \"note\": \"" + std::string(100, '[') + "\\\"\"")),
+  EXPECT_EQ(json_refusal(replaced(pentagon_json(), "\"version\": 1",
+                                  "\"version\": 1, \"note\": \"" + std::string(100, '[') + "\\\"\"")),
             "accepted");
 }
 

@@ -6,8 +6,8 @@
 // beyond it, where doubles cannot hold it.
 #include "test_support.h"
 
-#include <polyblend/handover.h>
 #include <polyblend/blend/Blender.h>
+#include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>

@@ -31,7 +31,7 @@ struct Hierarchy_event {
   Vertex_id vertex = 0;      ///< the vertex inserted or removed
   /// insert: the consecutive alive vertices the new vertex goes between.
   Vertex_id after = 0;
-  Vertex_id before = 0;      ///< insert: the successor of `after`; see `after`
+  Vertex_id before = 0;  ///< insert: the successor of `after`; see `after`
   /// remove: the level of the triangle. insert: the level of the removal that
   /// follows it (an insertion belongs to the step of that removal).
   int level = 0;

@@ -26,10 +26,10 @@ double bounding_box_diagonal(const Polygon_2d& polygon);
 
 /// A rotation about `from` followed by the translation of `from` to `to`.
 struct Rigid_motion {
-  double cos = 1.0;   ///< the cosine of the rotation angle
-  double sin = 0.0;   ///< the sine of the rotation angle
-  Point_2d from;      ///< the centre of the rotation
-  Point_2d to;        ///< where the centre goes
+  double cos = 1.0;  ///< the cosine of the rotation angle
+  double sin = 0.0;  ///< the sine of the rotation angle
+  Point_2d from;     ///< the centre of the rotation
+  Point_2d to;       ///< where the centre goes
   /// The rotation angle in (-pi, pi].
   double angle() const { return std::atan2(sin, cos); }
   /// The image of `p`.

@@ -9,9 +9,9 @@
 #define POLYBLEND_BLENDER_H
 
 #include <polyblend/base/Hierarchy_topology.h>
-#include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/base/Point_2d.h>
 #include <polyblend/base/shape_measures.h>
+#include <polyblend/blend/Numeric_hierarchy.h>
 
 #include <array>
 #include <cstddef>
@@ -33,8 +33,7 @@ struct Triangle_weights {
   std::vector<double> scaling;  ///< one per triangle
 
   /// The same shape weights and scaling weight for every triangle of `h`.
-  static Triangle_weights uniform(const Numeric_hierarchy& h, const std::vector<double>& weights,
-                                  double scaling = 0.0);
+  static Triangle_weights uniform(const Numeric_hierarchy& h, const std::vector<double>& weights, double scaling = 0.0);
 };
 
 /// Throws Invalid_input unless `weights` are `shape_count` finite,
@@ -44,13 +43,13 @@ void validate_weights(const std::vector<double>& weights, std::size_t shape_coun
 
 /// One triangle as the reconstruction placed it (see Blend_trace).
 struct Placed_triangle {
-  std::size_t triangle = 0;  ///< topology triangle index
-  int level = 0;             ///< the triangle's level
+  std::size_t triangle = 0;      ///< topology triangle index
+  int level = 0;                 ///< the triangle's level
   std::array<Point_2d, 2> edge;  ///< the current edge e between the base vertices; the root: its placed base
   std::array<Point_2d, 2> base;  ///< the placed base vertices, from u to w
   Point_2d apex;                 ///< the placed detail vertex
-  double blended_base = 0.0;  ///< the base length of the blended triangle, before scaling
-  double alpha = 1.0;         ///< the scale factor of paper Eq. 2 (the root: 1)
+  double blended_base = 0.0;     ///< the base length of the blended triangle, before scaling
+  double alpha = 1.0;            ///< the scale factor of paper Eq. 2 (the root: 1)
 };
 
 /// The placements of one frame, in reconstruction order (root first), before
@@ -64,9 +63,9 @@ struct Blend_trace {
 /// The blended polygon of one level: the alive vertex ids of that level in
 /// boundary order (as Hierarchy_topology::polygon_at_level) and their points.
 struct Level_polygon {
-  int level = 0;                ///< 0 = the output, level_count() = the root
-  std::vector<Vertex_id> ids;   ///< the alive vertex ids, in boundary order
-  Polygon_2d points;            ///< the blended position of each id
+  int level = 0;               ///< 0 = the output, level_count() = the root
+  std::vector<Vertex_id> ids;  ///< the alive vertex ids, in boundary order
+  Polygon_2d points;           ///< the blended position of each id
 };
 
 /// How each triangle of the blend is made from its shapes' triangles
@@ -119,12 +118,12 @@ struct Blender_options {
 /// What the self-intersection repair did in the last frame. The counts sum
 /// over the levels.
 struct Repair_report {
-  bool repaired = false;         ///< the plain output was not simple, so the levels were repaired
-  bool simple = true;            ///< the output is simple (exact check; checked only with repair on)
-  bool root_degenerate = false;  ///< the blended root was flat and took the heaviest shape's root shape
+  bool repaired = false;                   ///< the plain output was not simple, so the levels were repaired
+  bool simple = true;                      ///< the output is simple (exact check; checked only with repair on)
+  bool root_degenerate = false;            ///< the blended root was flat and took the heaviest shape's root shape
   std::size_t base_vertices_pulled = 0;    ///< moved base vertices pulled back toward their previous positions
   std::size_t detail_vertices_pulled = 0;  ///< detail vertices pulled toward their base edge
-  std::size_t details_slid = 0;  ///< drops freed by sliding a detail vertex along its base edge
+  std::size_t details_slid = 0;            ///< drops freed by sliding a detail vertex along its base edge
   std::size_t drops_deferred = 0;  ///< inserted vertices kept below their level: dropping them would cross an edge
   std::size_t deferred_drops_taken_over = 0;  ///< of those, replaced by a detail vertex of a finer level
   std::size_t drops_forced = 0;  ///< inserted vertices no level could drop, dropped at the end all the same

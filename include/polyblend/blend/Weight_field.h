@@ -10,8 +10,8 @@
 #ifndef POLYBLEND_WEIGHT_FIELD_H
 #define POLYBLEND_WEIGHT_FIELD_H
 
-#include <polyblend/blend/Blender.h>
 #include <polyblend/base/Hierarchy_topology.h>
+#include <polyblend/blend/Blender.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -132,8 +132,8 @@ class Group_weights {
 /// One piece of information a triangle holds: a group that reached it.
 struct Group_information {
   std::size_t group = 0;  ///< the group's index in the spec
-  double weight = 0.0;  ///< e_g = exp(-d_g^2 / sigma); 1 for a nearest group taken by an unreached triangle
-  double share = 0.0;   ///< e_g divided by the sum of the triangle's e_g
+  double weight = 0.0;    ///< e_g = exp(-d_g^2 / sigma); 1 for a nearest group taken by an unreached triangle
+  double share = 0.0;     ///< e_g divided by the sum of the triangle's e_g
 };
 
 /// The information of one triangle, ordered by group.

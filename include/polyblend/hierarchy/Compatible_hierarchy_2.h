@@ -4,10 +4,10 @@
 #ifndef POLYBLEND_COMPATIBLE_HIERARCHY_2_H
 #define POLYBLEND_COMPATIBLE_HIERARCHY_2_H
 
-#include <polyblend/hierarchy/Compatible_hierarchy_traits_2.h>
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_traits_2.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -93,9 +93,9 @@ struct Construction_statistics {
   std::size_t size_refinement_vertices = 0;    ///< vertices inserted by the size restriction (paper 5.2)
   std::size_t forced_refinements = 0;          ///< corners cut (paper Fig. 7)
   std::size_t forced_refinement_vertices = 0;  ///< vertices inserted to cut those corners
-  std::size_t rejected_insertions = 0;  ///< refinement points that failed the exact insertion test
-  bool size_budget_exhausted = false;   ///< size refinement stopped at its budget
-  double d_max = 0.0;                   ///< the d_max the size restriction used
+  std::size_t rejected_insertions = 0;         ///< refinement points that failed the exact insertion test
+  bool size_budget_exhausted = false;          ///< size refinement stopped at its budget
+  double d_max = 0.0;                          ///< the d_max the size restriction used
 };
 
 /// Compatible hierarchies of n >= 1 simple polygons with the same vertex
@@ -112,9 +112,9 @@ struct Construction_statistics {
 template <class Traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>>
 class Compatible_hierarchy_2 {
  public:
-  using Traits_type = Traits;                   ///< the geometric traits
-  using Point_2 = typename Traits::Point_2;     ///< the exact point type of the shapes
-  using Polygon = std::vector<Point_2>;         ///< a shape: its vertices in order, not closed
+  using Traits_type = Traits;                ///< the geometric traits
+  using Point_2 = typename Traits::Point_2;  ///< the exact point type of the shapes
+  using Polygon = std::vector<Point_2>;      ///< a shape: its vertices in order, not closed
 
   /// Builds the hierarchies of `shapes`. Throws Invalid_input for shapes that
   /// are not simple polygons of the same vertex count (each may be CW or

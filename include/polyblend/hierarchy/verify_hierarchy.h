@@ -27,13 +27,13 @@ struct Verification_options {
 struct Verification_result {
   /// The location of a violation that concerns no single shape, event, vertex or triangle.
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-  bool valid = true;           ///< every check passed
-  std::string reason;          ///< what is wrong (empty when valid)
-  std::size_t shape = npos;    ///< the shape concerned, if one
-  std::size_t event = npos;    ///< the event concerned, if one
-  std::size_t vertex = npos;   ///< the vertex concerned, if one
-  std::size_t triangle = npos; ///< the triangle concerned, if one
-  int level_count = 0;         ///< the levels of the verified hierarchy
+  bool valid = true;                     ///< every check passed
+  std::string reason;                    ///< what is wrong (empty when valid)
+  std::size_t shape = npos;              ///< the shape concerned, if one
+  std::size_t event = npos;              ///< the event concerned, if one
+  std::size_t vertex = npos;             ///< the vertex concerned, if one
+  std::size_t triangle = npos;           ///< the triangle concerned, if one
+  int level_count = 0;                   ///< the levels of the verified hierarchy
   int levels_checked_independently = 0;  ///< levels the second opinion saw
 
   /// `valid`, so that `if (verify_hierarchy(h))` reads as it means.

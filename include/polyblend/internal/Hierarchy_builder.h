@@ -8,13 +8,13 @@
 #ifndef POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
 #define POLYBLEND_INTERNAL_HIERARCHY_BUILDER_H
 
-#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/base/shape_measures.h>
+#include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/internal/Exact_state.h>
 
-#include <CGAL/number_utils.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <cmath>

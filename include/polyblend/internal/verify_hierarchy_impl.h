@@ -2,8 +2,8 @@
 #ifndef POLYBLEND_INTERNAL_VERIFY_HIERARCHY_IMPL_H
 #define POLYBLEND_INTERNAL_VERIFY_HIERARCHY_IMPL_H
 
-#include <polyblend/internal/Exact_state.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
+#include <polyblend/internal/Exact_state.h>
 
 #include <CGAL/Polygon_2.h>
 
@@ -46,7 +46,8 @@ class Hierarchy_verifier {
     const std::size_t n = topology_.input_vertex_count(), v = topology_.vertex_count();
     if (points_.empty()) return fail("the hierarchy has no shapes");
     if (n < 3) return fail("the input has " + std::to_string(n) + " vertices; a polygon needs at least 3");
-    if (v < n) return fail("vertex_count " + std::to_string(v) + " is below the input vertex count " + std::to_string(n));
+    if (v < n)
+      return fail("vertex_count " + std::to_string(v) + " is below the input vertex count " + std::to_string(n));
     for (std::size_t s = 0; s < points_.size(); ++s)
       if (points_[s].size() != v)
         return fail("has " + std::to_string(points_[s].size()) + " points, not vertex_count " + std::to_string(v), s);
@@ -85,17 +86,20 @@ class Hierarchy_verifier {
       return fail("there are " + std::to_string(mine.size()) + " triangles; the events give " +
                   std::to_string(rules.size()) + " (one per removal, then the root)");
     for (std::size_t t = 0; t < mine.size(); ++t)
-      if (!(mine[t] == rules[t])) return fail(triangle_mismatch(mine[t], rules[t]), Result::npos, Result::npos, mine[t].detail, t);
+      if (!(mine[t] == rules[t]))
+        return fail(triangle_mismatch(mine[t], rules[t]), Result::npos, Result::npos, mine[t].detail, t);
     return true;
   }
 
   static std::string triangle_mismatch(const Hierarchy_triangle& mine, const Hierarchy_triangle& rule) {
-    auto parent = [](std::size_t p) { return p == Hierarchy_triangle::no_parent ? std::string("none") : std::to_string(p); };
+    auto parent = [](std::size_t p) {
+      return p == Hierarchy_triangle::no_parent ? std::string("none") : std::to_string(p);
+    };
     if (mine.detail != rule.detail)
       return "the detail vertex is " + std::to_string(mine.detail) + "; the events give " + std::to_string(rule.detail);
     if (mine.base != rule.base)
-      return "the base is (" + std::to_string(mine.base[0]) + ", " + std::to_string(mine.base[1]) + "); the events give (" +
-             std::to_string(rule.base[0]) + ", " + std::to_string(rule.base[1]) + ")";
+      return "the base is (" + std::to_string(mine.base[0]) + ", " + std::to_string(mine.base[1]) +
+             "); the events give (" + std::to_string(rule.base[0]) + ", " + std::to_string(rule.base[1]) + ")";
     if (mine.level != rule.level)
       return "the level is " + std::to_string(mine.level) + "; the events give " + std::to_string(rule.level);
     return "the parent is " + parent(mine.parent) + "; the rules give " + parent(rule.parent);
@@ -113,8 +117,8 @@ class Hierarchy_verifier {
         for (std::size_t s = 0; s < points_.size(); ++s) {
           at.push_back(points_[s][e.vertex]);
           if (!state.insertion_valid(s, e.after, at.back()))
-            return fail("inserting vertex " + std::to_string(e.vertex) + " between " + std::to_string(e.after) + " and " +
-                            std::to_string(e.before) + " makes the polygon non-simple",
+            return fail("inserting vertex " + std::to_string(e.vertex) + " between " + std::to_string(e.after) +
+                            " and " + std::to_string(e.before) + " makes the polygon non-simple",
                         s, i, e.vertex);
         }
         state.insert(e.after, at);
@@ -147,7 +151,9 @@ class Hierarchy_verifier {
     }
     std::size_t total = 0;
     for (std::size_t s : size_at) total += s * points_.size();
-    const std::size_t stride = total <= options_.second_opinion_budget ? 1 : total / std::max<std::size_t>(options_.second_opinion_budget, 1) + 1;
+    const std::size_t stride = total <= options_.second_opinion_budget
+                                   ? 1
+                                   : total / std::max<std::size_t>(options_.second_opinion_budget, 1) + 1;
 
     Alive_ring ring(topology_.input_vertex_count());
     std::size_t k = 0;

@@ -136,8 +136,7 @@ bool Indexed_ring::shadow_meets(Vertex_id x, std::vector<Vertex_id>* meeting) {
   return segment_meets(prev_[x], next_[x], replaced, meeting);
 }
 
-bool Indexed_ring::segment_meets_shadow(Vertex_id a, Vertex_id b, Vertex_id replaced,
-                                        std::vector<Vertex_id>* meeting) {
+bool Indexed_ring::segment_meets_shadow(Vertex_id a, Vertex_id b, Vertex_id replaced, std::vector<Vertex_id>* meeting) {
   shadow_hits_.clear();
   shadows_.query(bgi::intersects(edge_box(a, b)), std::back_inserter(shadow_hits_));
   bool met = false;

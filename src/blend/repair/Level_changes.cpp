@@ -21,7 +21,7 @@ Level_changes::Level_changes(const Numeric_hierarchy& h, Indexed_ring& ring, Pul
       fresh_(h.topology().vertex_count(), 0),
       fresh_base_(h.topology().vertex_count()) {
   const auto& triangles = h.topology().triangles();
-  std::vector<int> listed_at(fresh_.size(), -1);     // the level whose bases list a vertex
+  std::vector<int> listed_at(fresh_.size(), -1);      // the level whose bases list a vertex
   std::vector<std::size_t> listed_as(fresh_.size());  // and its index there
   for (std::size_t t : h.reconstruction_order()) {
     const Hierarchy_triangle& tri = triangles[t];
@@ -29,7 +29,8 @@ Level_changes::Level_changes(const Numeric_hierarchy& h, Indexed_ring& ring, Pul
     Plan& plan = plans_[tri.level];
     plan.details.push_back({tri.detail, tri.base[0], tri.base[1]});
     for (Vertex_id b : tri.base)
-      if (listed_at[b] != tri.level) listed_at[b] = tri.level, listed_as[b] = plan.bases.size(), plan.bases.push_back(b);
+      if (listed_at[b] != tri.level)
+        listed_at[b] = tri.level, listed_as[b] = plan.bases.size(), plan.bases.push_back(b);
     plan.detail_bases.push_back({listed_as[tri.base[0]], listed_as[tri.base[1]]});
   }
   const auto& events = h.topology().events();
@@ -133,7 +134,8 @@ std::vector<char> Level_changes::insert_details_at_fallback(const Plan& plan, Re
 // Drops the inserted vertex x if the polygon stays simple without it and
 // the edge it leaves crosses no guarded shadow.
 bool Level_changes::drop(Vertex_id x) {
-  if (ring_.size() <= 3 || ring_.shadow_meets(x) || ring_.segment_meets_shadow(ring_.prev(x), ring_.next(x), x, nullptr))
+  if (ring_.size() <= 3 || ring_.shadow_meets(x) ||
+      ring_.segment_meets_shadow(ring_.prev(x), ring_.next(x), x, nullptr))
     return false;
   ring_.unlink(x);
   return true;

@@ -59,8 +59,8 @@ class Level_changes {
 
   Indexed_ring& ring_;
   Pull_back& pull_;
-  std::vector<Plan> plans_;  // by level
-  std::vector<Point_2d> before_;  // the base vertices' positions before the level
+  std::vector<Plan> plans_;          // by level
+  std::vector<Point_2d> before_;     // the base vertices' positions before the level
   std::vector<Vertex_id> deferred_;  // inserted vertices whose drop would have broken the polygon
   // The detail vertices of the level still at their fallback, and the base
   // edge each was put on (its two ends' positions then).

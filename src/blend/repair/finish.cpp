@@ -156,7 +156,8 @@ bool pull_toward_shape(Indexed_ring& ring, const Polygon_2d& shape_points, const
   const std::size_t n = ids.size();
   std::vector<Point_2d> current(n), shape(n);
   for (std::size_t k = 0; k < n; ++k) current[k] = ring.at(ids[k]), shape[k] = shape_points[ids[k]];
-  if (!std::all_of(current.begin(), current.end(), [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
+  if (!std::all_of(current.begin(), current.end(),
+                   [](const Point_2d& p) { return std::isfinite(p.x) && std::isfinite(p.y); }))
     return false;
   Simplicity_sweep sweep;
   const auto first_meeting = sweep.smallest_meeting_pair(current.data(), n);
@@ -190,7 +191,8 @@ std::size_t return_to_unrepaired(Indexed_ring& ring, Pull_back& pull, const doub
   std::vector<Point_2d> start(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) start[i] = ring.at(ids[i]);
   const auto [from_repaired, left_repaired] = return_from(ring, pull, ids, start, plain);
-  const Rigid_motion m = rigid_fit(ids.size(), [&](std::size_t i) { return linear[ids[i]]; }, plain);
+  const Rigid_motion m = rigid_fit(
+      ids.size(), [&](std::size_t i) { return linear[ids[i]]; }, plain);
   for (std::size_t i = 0; i < ids.size(); ++i) start[i] = m(linear[ids[i]]);
   Simplicity_sweep sweep;
   if (sweep.is_simple(start.data(), start.size())) {

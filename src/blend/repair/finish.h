@@ -43,8 +43,7 @@ bool pull_toward_shape(Indexed_ring& ring, const Polygon_2d& shape, const std::v
 /// is far from the hierarchical one. An unrepaired polygon that left the
 /// doubles' range keeps the repaired one. Returns the vertices left short
 /// of the unrepaired polygon.
-std::size_t return_to_unrepaired(Indexed_ring& ring, Pull_back& pull, const double* unrepaired,
-                                 const Point_2d* linear);
+std::size_t return_to_unrepaired(Indexed_ring& ring, Pull_back& pull, const double* unrepaired, const Point_2d* linear);
 
 }  // namespace polyblend::internal::repair
 
