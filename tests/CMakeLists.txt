@@ -58,6 +58,16 @@ if(TARGET doc AND NOT POLYBLEND_SANITIZE)
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DFAIL_ON_WARNINGS=ON -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
 endif()
 
+# Every C++ snippet of the manual compiles (cmake/doc_snippets.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/doc_snippets.cmake)
+file(GLOB doc_pages ${PROJECT_SOURCE_DIR}/doc/*.md)
+polyblend_doc_snippets(OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/doc_snippets
+  PAGES ${PROJECT_SOURCE_DIR}/README.md ${doc_pages} SOURCES doc_snippet_sources)
+add_library(doc_snippets OBJECT EXCLUDE_FROM_ALL ${doc_snippet_sources})
+target_link_libraries(doc_snippets PRIVATE polyblend::polyblend polyblend::pictures)
+add_test(NAME doc_snippets_compile
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)
+
 # Every C++ file is laid out as .clang-format says.
 find_program(POLYBLEND_CLANG_FORMAT NAMES clang-format-14 clang-format)
 if(POLYBLEND_CLANG_FORMAT)
