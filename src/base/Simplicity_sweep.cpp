@@ -1,4 +1,4 @@
-#include <polyblend/internal/Simplicity_sweep.h>
+#include "base/Simplicity_sweep.h"
 #include "base/exact_segments.h"
 
 #include <algorithm>

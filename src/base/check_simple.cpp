@@ -1,6 +1,6 @@
 #include <polyblend/base/check_simple.h>
 
-#include <polyblend/internal/Simplicity_sweep.h>
+#include "base/Simplicity_sweep.h"
 
 #include <cmath>
 #include <string>

@@ -5,7 +5,7 @@
 #define POLYBLEND_SRC_BLEND_BLENDER_ENGINE_H
 
 #include <polyblend/blend/Blender.h>
-#include <polyblend/internal/Simplicity_sweep.h>
+#include "base/Simplicity_sweep.h"
 #include "blend/Level_repair.h"
 #include "blend/Numeric_layout.h"
 

@@ -2,7 +2,7 @@
 
 #include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
-#include <polyblend/internal/Simplicity_sweep.h>
+#include "base/Simplicity_sweep.h"
 
 #include <algorithm>
 #include <cmath>
