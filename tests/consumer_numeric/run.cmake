@@ -3,22 +3,17 @@
 # checks that neither the consumer nor the numeric library carries anything
 # of CGAL, GMP, MPFR or Cairo. Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR,
 # CLI, NM, SHAPE_DIR (a folder of corresponding .poly files).
+include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(GLOB shapes "${SHAPE_DIR}/*.poly")
-list(JOIN shapes ";" shapes)
 set(prefix "${WORK_DIR}/prefix")
 set(exe "${WORK_DIR}/build/numeric_consumer")
-foreach(step
-    "${CMAKE_COMMAND};--install;${BUILD_DIR};--prefix;${prefix}"
-    "${CLI};hierarchy;--kernel;epeck;-o;${WORK_DIR}/h.json;${shapes}"
-    "${CMAKE_COMMAND};-S;${SOURCE_DIR};-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${prefix};-DCMAKE_BUILD_TYPE=Release"
-    "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
-    "${exe};${WORK_DIR}/h.json;${shapes}")
-  execute_process(COMMAND ${step} RESULT_VARIABLE result)
-  if(NOT result EQUAL 0)
-    message(FATAL_ERROR "numeric consumer step failed (${result}): ${step}")
-  endif()
-endforeach()
+polyblend_run_step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+polyblend_run_step(${CLI} hierarchy --kernel epeck -o ${WORK_DIR}/h.json ${shapes})
+polyblend_run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
+                   -DCMAKE_BUILD_TYPE=Release)
+polyblend_run_step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+polyblend_run_step(${exe} ${WORK_DIR}/h.json ${shapes})
 
 file(GET_RUNTIME_DEPENDENCIES EXECUTABLES "${exe}" RESOLVED_DEPENDENCIES_VAR libraries)
 foreach(library IN LISTS libraries)
