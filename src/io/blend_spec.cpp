@@ -13,6 +13,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "io/read_text.h"
 #include "parse_json.h"
 
 #include <nlohmann/json.hpp>
@@ -305,8 +306,7 @@ Blend_spec read_blend_spec(std::istream& in, const std::string& source) {
 }
 
 Blend_spec read_blend_spec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw File_error(path + ": cannot open the file");
+  std::ifstream in = internal::open_for_reading(path);
   return read_blend_spec(in, path);
 }
 

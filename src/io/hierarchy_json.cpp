@@ -3,6 +3,7 @@
 #include <polyblend/io/text_file.h>
 #include "io/quoted.h"
 
+#include "io/read_text.h"
 #include "parse_json.h"
 
 #include <boost/multiprecision/cpp_int.hpp>
@@ -280,8 +281,7 @@ Numeric_hierarchy numeric_hierarchy_of(const Hierarchy_document& document) {
 }
 
 Hierarchy_document read_hierarchy_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw File_error(path + ": cannot open the file for reading");
+  std::ifstream in = internal::open_for_reading(path);
   return read_hierarchy_json(in, path);
 }
 

@@ -2,6 +2,7 @@
 #include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
 #include "io/quoted.h"
+#include "io/read_text.h"
 
 #include <charconv>
 #include <cmath>
@@ -107,8 +108,7 @@ Polygon_2d read_poly(std::istream& in, const std::string& source) {
 }
 
 Polygon_2d read_poly(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw File_error(path + ": cannot open the file for reading");
+  std::ifstream in = internal::open_for_reading(path);
   return read_poly(in, path);
 }
 

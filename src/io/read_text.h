@@ -1,9 +1,10 @@
 /// \file
-/// Reading a whole stream within the cap on text input.
+/// Opening files for reading, and reading a whole stream within the cap on
+/// text input.
 #ifndef POLYBLEND_INTERNAL_READ_TEXT_H
 #define POLYBLEND_INTERNAL_READ_TEXT_H
 
-#include <iosfwd>
+#include <fstream>
 #include <string>
 
 namespace polyblend::internal {
@@ -11,6 +12,10 @@ namespace polyblend::internal {
 /// The whole of `in`. Throws File_error naming `source` when it holds more
 /// than max_text_bytes, having read no more than that.
 std::string read_text(std::istream& in, const std::string& source);
+
+/// The file `path` opened for reading (in binary: the readers count bytes).
+/// Throws File_error naming it when it cannot be opened.
+std::ifstream open_for_reading(const std::string& path);
 
 }  // namespace polyblend::internal
 

@@ -481,8 +481,7 @@ Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options, 
 }
 
 Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw File_error(path + ": cannot open the file for reading");
+  std::ifstream in = internal::open_for_reading(path);
   const std::string text = internal::read_text(in, path);
   const auto data = find_path_data(text);
   if (!data) throw File_error(path + ": no <path> element with a d attribute");

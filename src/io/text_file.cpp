@@ -29,6 +29,12 @@ std::string read_text(std::istream& in, const std::string& source) {
   return text;
 }
 
+std::ifstream open_for_reading(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw File_error(path + ": cannot open the file for reading");
+  return in;
+}
+
 }  // namespace internal
 
 }  // namespace polyblend

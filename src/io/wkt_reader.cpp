@@ -182,8 +182,7 @@ Polygon_2d read_wkt_polygon(std::istream& in, const std::string& source) {
 }
 
 Polygon_2d read_wkt_polygon(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw File_error(path + ": cannot open the file for reading");
+  std::ifstream in = internal::open_for_reading(path);
   return read_wkt_polygon(in, path);
 }
 
