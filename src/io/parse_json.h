@@ -21,7 +21,9 @@ namespace polyblend::internal {
 /// Refuses JSON text nested deeper than max_json_depth or with an object of
 /// more than max_json_object_members members, before it is parsed: the
 /// parser's tree copies itself recursively (deep nesting would overflow the
-/// stack) and its ordered objects find keys by a linear search.
+/// stack) and its ordered objects find keys by a linear search. A scan of
+/// the text rather than nlohmann-json's parser callback, which sees the
+/// depth but not the line that these refusals name.
 inline void check_json_size(const std::string& text, const std::string& name) {
   std::vector<std::size_t> members;  // per open array or object; npos for an array
   constexpr std::size_t array = static_cast<std::size_t>(-1);
