@@ -1,5 +1,5 @@
 // polyblend private: two doubles side by side, the number type of the blend
-// formulas (internal/blend_triangle.h) in the Blender. The frame blends and
+// formulas (src/blend/blend_triangle.h) in the Blender. The frame blends and
 // turns two slots at a time, and moves points as (x, y) pairs.
 //
 // On x86-64 the lanes are one SSE2 register (every x86-64 processor has
