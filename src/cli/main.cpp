@@ -27,5 +27,10 @@ int main(int argc, char** argv) {
     std::cerr << "polyblend: error: " << e.what() << '\n';
     return cli::bad_input;
   }
+  // Output that did not reach its file (a full disk, a closed pipe) is a failure.
+  if (!std::cout.flush()) {
+    std::cerr << "polyblend: error: writing to standard output failed\n";
+    return cli::failure;
+  }
   return exit_code;
 }

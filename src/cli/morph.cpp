@@ -9,6 +9,7 @@
 #include <polyblend/pictures/svg.h>
 
 #include <unistd.h>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -34,12 +35,54 @@ class Progress_bar {
   bool shown_;
 };
 
-// "frames/%04d.png" with frame k.
-std::string numbered(const std::string& pattern, std::size_t k) {
-  char buffer[4096];
-  std::snprintf(buffer, sizeof buffer, pattern.c_str(), static_cast<int>(k));
-  return buffer;
-}
+// The file names of numbered frames, "frames/%04d.png": the pattern has
+// exactly one field %d, with an optional zero flag and a width of one or
+// two digits, and "%%" for a percent sign. It is the user's text, so it is
+// parsed here and never passed to printf as a format.
+class Frame_names {
+ public:
+  explicit Frame_names(const std::string& pattern) {
+    bool field = false;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+      std::string& part = field ? suffix_ : prefix_;
+      if (pattern[i] != '%') {
+        part += pattern[i];
+      } else if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+        part += '%', ++i;
+      } else {
+        if (field) refuse(pattern, "more than one frame number field");
+        i = parse_field(pattern, i + 1);
+        field = true;
+      }
+    }
+  }
+
+  std::string operator()(std::size_t k) const {
+    std::string number = std::to_string(k);
+    if (number.size() < width_) number.insert(0, width_ - number.size(), zero_ ? '0' : ' ');
+    return prefix_ + number + suffix_;
+  }
+
+ private:
+  [[noreturn]] static void refuse(const std::string& pattern, const std::string& why) {
+    throw CLI::ValidationError("--output", "'" + pattern + "': " + why +
+                                               " (a pattern has one field %d, %4d or %04d, and %% for a percent sign)");
+  }
+
+  // The field after a '%' at `i`: [0][width]d. Returns the index of its 'd'.
+  std::size_t parse_field(const std::string& pattern, std::size_t i) {
+    if (i < pattern.size() && pattern[i] == '0') zero_ = true, ++i;
+    const std::size_t digits = i;
+    while (i < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[i])) && i - digits < 2)
+      width_ = 10 * width_ + static_cast<std::size_t>(pattern[i++] - '0');
+    if (i >= pattern.size() || pattern[i] != 'd') refuse(pattern, "a field other than %d");
+    return i;
+  }
+
+  std::string prefix_, suffix_;
+  std::size_t width_ = 0;
+  bool zero_ = false;
+};
 
 struct Morph_command {
   std::string spec_path;
@@ -57,6 +100,7 @@ struct Morph_command {
     std::size_t count = strip ? strip : frames ? frames : session.spec().frames;
     if (count < 2) count = 2;
     const bool numbered_files = target.find('%') != std::string::npos;
+    if (numbered_files) static_cast<void>(Frame_names(target));  // refused before any frame is made
     const std::string extension = extension_of(target);
     if (numbered_files && extension != ".svg" && extension != ".png")
       throw CLI::ValidationError("--output", "numbered frames must be .svg or .png, not '" + extension + "'");
@@ -74,8 +118,9 @@ struct Morph_command {
     std::vector<Polygon_2d> view = session.shapes();
     view.insert(view.end(), all.begin(), all.end());
     if (numbered_files) {
+      const Frame_names names(target);
       for (std::size_t k = 0; k < count; ++k) {
-        const std::string file = numbered(target, k);
+        const std::string file = names(k);
         if (extension == ".png")
           write_png(file, session.shapes(), all[k], view);
         else

@@ -97,7 +97,11 @@ struct Prepared_outline {
 Prepared_outline prepare(const Polygon_2d& input, std::size_t shape) {
   const Simplicity_report report = check_simple(input);
   if (!report) throw Invalid_input(shape, Invalid_input::npos, "the outline is not a simple polygon: " + report.reason);
-  if (is_counterclockwise(input)) return {Measured_outline(input), false};
+  Prepared_outline out{Measured_outline(input), false};
+  if (!std::isfinite(out.outline.perimeter()))
+    throw Invalid_input(shape, Invalid_input::npos,
+                        "the outline's perimeter is beyond the range of doubles; scale the outline down");
+  if (is_counterclockwise(input)) return out;
   Polygon_2d walk{input.front()};
   walk.insert(walk.end(), input.rbegin(), input.rend() - 1);
   return {Measured_outline(std::move(walk)), true};
@@ -197,6 +201,8 @@ Mended mend_crossings(const Measured_outline& outline, Samples samples) {
     if (report && !is_counterclockwise(points))
       return {{}, "the resampled outline turns clockwise; more vertices are needed"};
     if (report) return {std::move(points), {}};
+    if (report.first_edge == Simplicity_report::npos)  // no meeting edges: a point left the doubles' range
+      return {{}, "a resampled point is not finite (" + report.reason + "); scale the outline down"};
     const bool moved = move_to_cut_corner(outline, samples, report.first_edge) |
                        move_to_cut_corner(outline, samples, report.second_edge);
     if (!moved || moves == limit)

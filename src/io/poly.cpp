@@ -86,7 +86,9 @@ std::size_t parse_count(Token_reader& reader) {
 }  // namespace
 
 Polygon_2d read_poly(std::istream& in, const std::string& source) {
-  Token_reader reader(in, source);
+  // The whole text within the cap first: a line has no length limit.
+  std::istringstream text(internal::read_text(in, source));
+  Token_reader reader(text, source);
   const std::size_t count = parse_count(reader);
   Polygon_2d polygon;
   polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // a short file with a large count allocates little

@@ -14,7 +14,9 @@ namespace polyblend::internal {
 std::string read_text(std::istream& in, const std::string& source);
 
 /// The file `path` opened for reading (in binary: the readers count bytes).
-/// Throws File_error naming it when it cannot be opened.
+/// Throws File_error naming it when it cannot be opened or is not a regular
+/// file (a folder, a pipe, a device, a socket), which it refuses before
+/// opening.
 std::ifstream open_for_reading(const std::string& path);
 
 }  // namespace polyblend::internal

@@ -3,6 +3,7 @@
 #include <polyblend/io/text_file.h>
 #include "io/read_text.h"
 
+#include <filesystem>
 #include <fstream>
 #include <istream>
 
@@ -29,7 +30,33 @@ std::string read_text(std::istream& in, const std::string& source) {
   return text;
 }
 
+namespace {
+
+// What a path that exists but is no regular file is, for the refusal.
+std::string kind_of(std::filesystem::file_type type) {
+  switch (type) {
+    case std::filesystem::file_type::directory:
+      return "a folder";
+    case std::filesystem::file_type::fifo:
+      return "a pipe";
+    case std::filesystem::file_type::socket:
+      return "a socket";
+    case std::filesystem::file_type::block:
+    case std::filesystem::file_type::character:
+      return "a device";
+    default:
+      return "not a regular file";
+  }
+}
+
+}  // namespace
+
 std::ifstream open_for_reading(const std::string& path) {
+  // Before opening: opening a pipe waits for a writer, and a device never ends.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw File_error(path + ": " + kind_of(status.type()) + ", not a file; polyblend reads regular files only");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw File_error(path + ": cannot open the file for reading");
   return in;

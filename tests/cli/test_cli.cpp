@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -465,4 +467,62 @@ TEST_F(Cli, HostileInputGetsExitTwoAndOneLineNamingTheCulprit) {
     EXPECT_TRUE(contains(r.output, c.expected)) << c.arguments << ": " << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.arguments << ": " << r.output;
   }
+}
+
+// Hardening: what hostile testing found (doc/reliability.md).
+
+// A frame pattern is parsed, never given to printf: one %d field, with a
+// zero flag and a width, and %% for a percent sign; anything else is refused.
+TEST_F(Cli, FramePatternsTakeOneNumberFieldOnly) {
+  const std::string morph = "morph " + specs + "dog-to-duck-via-turkey.json --frames 3 -o ";
+  for (const char* bad : {"f%s.png", "f%n.svg", "f%d%d.svg", "f%x.svg", "f%123d.svg", "f%.svg", "f%"}) {
+    const Outcome r = run(morph + "'" + path(bad) + "'");
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "a pattern has one field %d")) << r.output;
+  }
+  ASSERT_EQ(run(morph + "'" + path("f%03d.svg") + "'").code, 0);
+  EXPECT_TRUE(std::filesystem::exists(path("f002.svg")));
+  ASSERT_EQ(run(morph + "'" + path("g%3d.svg") + "'").code, 0);
+  EXPECT_TRUE(std::filesystem::exists(path("g  1.svg")));
+  ASSERT_EQ(run(morph + "'" + path("100%%-%d.svg") + "'").code, 0);
+  EXPECT_TRUE(std::filesystem::exists(path("100%-2.svg")));
+}
+
+// Devices, pipes and folders are refused before they are opened: a device
+// never ends, and opening a pipe waits for a writer.
+TEST_F(Cli, OnlyRegularFilesAreRead) {
+  std::filesystem::create_symlink("/dev/zero", path("zero.poly"));
+  ASSERT_EQ(mkfifo(path("pipe.poly").c_str(), 0600), 0);
+  for (const std::string& shape : {path("zero.poly"), path("pipe.poly")}) {
+    const Outcome r = run("blend " + shape + " " + bird + " -o " + path("out.poly"));
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, "polyblend reads regular files only")) << r.output;
+  }
+  const std::string spec = write("spec.json", R"({"format": "polyblend.blend", "version": 1,
+    "shapes": ["zero.poly", ")" + bird + R"("], "groups": [{"name": "all", "ranges": [[0, 199]]}],
+    "weights": {"all": [1, 1]}})");
+  const Outcome r = run("blend --spec " + spec + " -o " + path("out.poly"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "a device, not a file")) << r.output;
+}
+
+// Output that does not reach standard output is a failure, not success.
+TEST_F(Cli, AFailedWriteToStandardOutputFails) {
+  const std::string command =
+      std::string(POLYBLEND_CLI) + " distance " + bird + " " + donkey + " > /dev/full 2> " + path("err");
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  std::ifstream err(path("err"));
+  const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(contains(message, "writing to standard output failed")) << message;
+}
+
+// An outline whose perimeter overflows is refused, not resampled (it crashed).
+TEST_F(Cli, ResampleRefusesAnOutlineBeyondTheRangeOfDoubles) {
+  const std::string huge =
+      write("huge.poly", "4\n-1.7e308 -1.7e308\n1.7e308 -1.7e308\n1.7e308 1.7e308\n-1.7e308 1.7e308\n");
+  const Outcome r = run("resample " + huge + " " + bird + " -n 50 -o " + path("out"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "beyond the range of doubles")) << r.output;
 }

@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
+#include <streambuf>
 #include <string>
 
 using namespace polyblend;
@@ -81,6 +83,26 @@ TEST(Hostile_poly, BinaryGarbageIsShownEscapedOnOneLine) {
 TEST(Hostile_poly, RunawayTokensAreCut) {
   const std::string message = poly_refusal("3\n0 0\n1 " + std::string(100000, 'x') + "\n0 1\n");
   EXPECT_EQ(message, "s.poly:3: expected a number for vertex 1, found '" + std::string(40, 'x') + "...'");
+}
+
+// A stream that never ends (a device, as /dev/zero is) is read no further
+// than the cap on text input, even as one endless line.
+TEST(Hostile_poly, AnEndlessStreamStopsAtTheCap) {
+  struct Endless : std::streambuf {
+    char spaces[1 << 16];
+    Endless() { std::fill(std::begin(spaces), std::end(spaces), ' '); }
+    int_type underflow() override {
+      setg(spaces, spaces, spaces + sizeof spaces);
+      return traits_type::to_int_type(*gptr());
+    }
+  } endless;
+  std::istream in(&endless);
+  try {
+    read_poly(in, "endless");
+    FAIL() << "an endless stream was read";
+  } catch (const File_error& e) {
+    EXPECT_NE(std::string(e.what()).find("endless: larger than 256 MiB"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Hostile_poly, CountsThatAreNotPlainNonNegativeIntegers) {
