@@ -137,6 +137,7 @@ class Reader : public internal::Json_reader {
     const long e = static_cast<long>(msb(n)) - static_cast<long>(msb(d));
     const long shift = std::min(53 - e, 1074L);  // the scale that leaves 53 or 54 integer bits, within the subnormals
     Integer q = shift >= 0 ? Integer((n << shift) / d) : Integer(n / (d << -shift));
+    if (q == 0) return 0.0;  // below the smallest subnormal
     long scale = shift;
     if (msb(q) == 53) {  // 54 bits: drop the last one, truncating (a subnormal quotient never has them)
       q >>= 1;

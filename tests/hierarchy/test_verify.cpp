@@ -274,19 +274,22 @@ TEST(Json, RationalCoordinatesReadAsTheirTruncatedQuotient) {
     return s;
   };
   for (int round = 0; round < 600; ++round) {
-    const int length = 1 + random.get_int(0, round % 3 == 0 ? 330 : 30);
-    std::string text = (round % 2 ? "-" : "") + std::string(round % 5 == 0 ? "00" : "") + digits(length) + "/" +
-                       digits(1 + random.get_int(0, round % 4 == 0 ? 330 : 30));
+    // One after the other: the order of a sum's operands is the compiler's.
+    const std::string numerator = digits(1 + random.get_int(0, round % 3 == 0 ? 330 : 30));
+    const std::string denominator = digits(1 + random.get_int(0, round % 4 == 0 ? 330 : 30));
+    const std::string text =
+        (round % 2 ? "-" : "") + std::string(round % 5 == 0 ? "00" : "") + numerator + "/" + denominator;
     const CGAL::Gmpq q(text);
     if (CGAL::abs(q) > CGAL::Gmpq(std::numeric_limits<double>::max())) continue;
     std::istringstream in(replaced(valid_json, "[1, 1]", "[\"" + text + "\", 1]"));
     const Hierarchy_document doc = read_hierarchy_json(in, "h.json");
     ASSERT_EQ(doc.points[0][2][0].value, CGAL::to_double(q)) << text;
   }
-  // Down among the subnormals, and the largest magnitude that fits.
+  // Down among the subnormals, below the smallest (0, and -0), and the largest magnitude that fits.
   std::ostringstream largest;
   largest << CGAL::Gmpq(std::numeric_limits<double>::max()).numerator() << "/1";
-  for (const std::string& text : {"1/1" + std::string(320, '0'), "3/7" + std::string(315, '0'), largest.str()}) {
+  for (const std::string& text : {"1/1" + std::string(320, '0'), "3/7" + std::string(315, '0'),
+                                  "1/1" + std::string(330, '0'), "-9/1" + std::string(400, '0'), largest.str()}) {
     std::istringstream in(replaced(valid_json, "[1, 1]", "[\"" + text + "\", 1]"));
     EXPECT_EQ(read_hierarchy_json(in, "h.json").points[0][2][0].value, CGAL::to_double(CGAL::Gmpq(text))) << text;
   }
