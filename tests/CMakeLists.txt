@@ -11,11 +11,16 @@ function(polyblend_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# A test that reaches private headers (src/): the blend's triangle formulas,
+# the numeric stage's exact predicates, the parts of the repair.
+function(polyblend_private_test name)
+  polyblend_test(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endfunction()
+
 polyblend_test(test_hierarchy hierarchy/test_hierarchy.cpp)
 polyblend_test(test_local_tests hierarchy/test_local_tests.cpp)
-polyblend_test(test_blender blend/test_blender.cpp)
-# The paper's triangle blend is private: tested from its header.
-target_include_directories(test_blender PRIVATE ${PROJECT_SOURCE_DIR}/src)
+polyblend_private_test(test_blender blend/test_blender.cpp)
 polyblend_test(test_blender_corpus blend/test_blender_corpus.cpp)
 polyblend_test(test_verify hierarchy/test_verify.cpp)
 polyblend_test(test_input io/test_input.cpp)
@@ -40,15 +45,11 @@ if(NOT POLYBLEND_SANITIZE)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_numeric -DCLI=$<TARGET_FILE:polyblend_cli> -DNM=${CMAKE_NM}
             -DSHAPE_DIR=${POLYBLEND_TEST_DATA_DIR}/sets/paper-bird-donkey-n200 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_numeric/run.cmake)
 endif()
-polyblend_test(test_check_simple base/test_check_simple.cpp)
-# The exact predicates of the numeric stage are private: tested from their header.
-target_include_directories(test_check_simple PRIVATE ${PROJECT_SOURCE_DIR}/src)
+polyblend_private_test(test_check_simple base/test_check_simple.cpp)
 polyblend_test(test_wkt_svg io/test_wkt_svg.cpp)
 polyblend_test(test_correspondence correspondence/test_correspondence.cpp)
 polyblend_test(test_morph morph/test_morph.cpp)
-polyblend_test(test_repair blend/test_repair.cpp)
-# The repair's parts are private: tested from their headers.
-target_include_directories(test_repair PRIVATE ${PROJECT_SOURCE_DIR}/src)
+polyblend_private_test(test_repair blend/test_repair.cpp)
 
 # Every public API item is documented and the pages have no broken references
 # (checked by the plain build; the sanitizers have nothing to say about it).
