@@ -54,6 +54,11 @@ Morph_options morph_options(const Construction_flags& construction, const Blende
 template <class Traits>
 Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, const std::vector<Polygon_2d>& shapes,
                                      const Construction_flags& flags) {
+  for (std::size_t s = 1; s < shapes.size() && s < paths.size(); ++s)
+    if (shapes[s].size() != shapes[0].size())
+      throw File_error(paths[s] + ": has " + std::to_string(shapes[s].size()) + " vertices but " + paths[0] + " has " +
+                       std::to_string(shapes[0].size()) +
+                       "; corresponding shapes have one vertex count (polyblend resample makes them)");
   return naming_files(paths,
                       [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
 }

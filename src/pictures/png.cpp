@@ -1,4 +1,5 @@
 #include <polyblend/base/Invalid_input.h>
+#include <polyblend/io/text_file.h>
 #include <polyblend/pictures/png.h>
 #include <polyblend/pictures/svg.h>
 
@@ -44,8 +45,15 @@ void write_png(const std::string& path, const std::vector<Polygon_2d>& faint, co
   cairo_set_source_rgb(cr.get(), 0.07, 0.13, 0.2);
   cairo_set_line_width(cr.get(), 2.0);
   cairo_stroke(cr.get());
-  if (cairo_surface_write_to_png(surface.get(), path.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw File_error(path + ": cannot write the PNG file");
+  // Encoded in memory, then written as every file is (whole or not at all).
+  std::string png;
+  const auto append = [](void* out, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  if (cairo_surface_write_to_png_stream(surface.get(), append, &png) != CAIRO_STATUS_SUCCESS)
+    throw File_error(path + ": cannot encode the PNG picture");
+  write_text_file(path, png);
 }
 
 }  // namespace polyblend

@@ -124,7 +124,8 @@ TEST_F(Cli, BadInputNamesTheFileWithExitTwo) {
   const std::string triangle = write("triangle.poly", "3\n0 0\n1 0\n0 1\n");
   const Outcome counts = run("hierarchy " + square + " " + triangle + " -o " + path("h.json"));
   EXPECT_EQ(counts.code, 2);
-  EXPECT_TRUE(contains(counts.output, triangle + ": has 3 vertices but shape 0 has 4")) << counts.output;
+  // Both files named.
+  EXPECT_TRUE(contains(counts.output, triangle + ": has 3 vertices but " + square + " has 4")) << counts.output;
   const std::string segment = write("segment.poly", "2\n0 0\n1 0\n");
   const Outcome two = run("hierarchy " + segment + " -o " + path("h.json"));
   EXPECT_EQ(two.code, 2);

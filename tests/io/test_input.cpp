@@ -6,10 +6,16 @@
 #include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_path.h>
+#include <polyblend/io/text_file.h>
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <type_traits>
@@ -75,6 +81,32 @@ TEST(Poly_reader, MissingFileIsNamed) {
   } catch (const File_error& e) {
     EXPECT_EQ(std::string(e.what()), "no/such/file.poly: cannot open the file for reading");
   }
+}
+
+// A file is replaced whole: written beside it, then renamed over it, with
+// the modes a new file gets and nothing left behind, also when it fails.
+TEST(Text_file, IsReplacedWholeAndLeavesNothingBehind) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("polyblend_text_file_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = (dir / "a.txt").string();
+  write_text_file(file, std::string(100000, 'x'));
+  write_text_file(file, "short\n");
+  std::ifstream in(file, std::ios::binary);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "short\n");
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  EXPECT_EQ(static_cast<mode_t>(fs::status(file).permissions()) & 0777, 0666 & ~mask);
+  EXPECT_THROW(write_text_file((dir / "no" / "b.txt").string(), "x"), File_error);
+  fs::create_directories(dir / "c.txt");  // a folder where the file would go
+  EXPECT_THROW(write_text_file((dir / "c.txt").string(), "x"), File_error);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 2u);  // a.txt and the folder c.txt: no partial file
+  write_text_file("/dev/null", "a device is written to directly");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  fs::remove_all(dir);
 }
 
 TEST(Validation, FewerThanThreeVertices) {
