@@ -1,4 +1,5 @@
 #include <polyblend/base/check_simple.h>
+#include <polyblend/base/Invalid_input.h>
 
 #include "base/Simplicity_sweep.h"
 
@@ -31,6 +32,11 @@ Simplicity_report check_simple(const Polygon_2d& polygon) {
   };
   report.reason = edge(first.first) + " and " + edge(first.second) + " meet";
   return report;
+}
+
+void require_simple(const Polygon_2d& polygon, std::size_t shape) {
+  const Simplicity_report report = check_simple(polygon);
+  if (!report) throw Invalid_input(shape, Invalid_input::npos, "the outline is not a simple polygon: " + report.reason);
 }
 
 }  // namespace polyblend

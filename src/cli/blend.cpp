@@ -44,6 +44,9 @@ struct Blend_command {
       throw CLI::ValidationError("--spec",
                                  "a spec names its own shapes and weights; give no shapes, --hierarchy or --weights");
     Spec_morph session(spec, morph_options(construction, blending.options));
+    std::vector<Output_file> outputs{{"--output", output}};
+    for (const Output_file& picture : pictures.outputs()) outputs.push_back(picture);
+    refuse_overwriting(outputs, spec_inputs(spec, session));
     write_polygon(output, session.frame(t), session.shapes());
     pictures.write(session, t);
     return report_repair(session.repair_report(), "the blend") ? success : failure;
@@ -53,6 +56,9 @@ struct Blend_command {
     if (!spec.empty()) return run_spec();
     if (inputs.empty() && hierarchy.empty())
       throw CLI::ValidationError("shapes", "give the shapes, a --hierarchy, or both");
+    std::vector<std::string> read = inputs;
+    if (!hierarchy.empty()) read.push_back(hierarchy);
+    refuse_overwriting({{"--output", output}}, read);
     const std::vector<Polygon_2d> shapes = hierarchy.empty() ? shapes_to_blend(inputs) : read_shape_files(inputs);
     const Numeric_hierarchy h = numeric_hierarchy(shapes);
     std::vector<double> w = weights;

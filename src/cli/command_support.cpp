@@ -7,6 +7,7 @@
 #include <polyblend/pictures/svg.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace polyblend::cli {
@@ -144,6 +145,42 @@ bool report_repair(const Repair_report& r, const std::string& what) {
   std::cerr << "polyblend: warning: " << what
             << " is not simple after repair (doc/blending.md, Self-intersection repair)\n";
   return false;
+}
+
+namespace {
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code error;
+  if (std::filesystem::exists(a, error) && std::filesystem::exists(b, error))
+    return std::filesystem::equivalent(a, b, error);
+  return std::filesystem::weakly_canonical(a, error) == std::filesystem::weakly_canonical(b, error);
+}
+
+}  // namespace
+
+void refuse_overwriting(const std::vector<Output_file>& outputs, const std::vector<std::string>& inputs) {
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const Output_file& out = outputs[k];
+    if (out.path.empty()) continue;
+    for (const std::string& input : inputs)
+      if (same_file(out.path, input))
+        throw CLI::ValidationError(out.flag, "'" + out.path + "' is the input " + input +
+                                                 "; writing it would destroy it (choose another output)");
+    for (std::size_t j = 0; j < k; ++j)
+      if (!outputs[j].path.empty() && same_file(out.path, outputs[j].path))
+        throw CLI::ValidationError(out.flag, "'" + out.path + "' is also the file of " + outputs[j].flag +
+                                                 "; give each output its own file");
+  }
+}
+
+std::vector<std::string> spec_inputs(const std::string& spec_path, const Spec_morph& session) {
+  std::vector<std::string> inputs{spec_path};
+  inputs.insert(inputs.end(), session.spec().shapes.begin(), session.spec().shapes.end());
+  return inputs;
+}
+
+std::vector<Output_file> Picture_flags::outputs() const {
+  return {{"--groups-svg", groups_svg}, {"--weights-svg", weights_svg}};
 }
 
 void Picture_flags::add_to(CLI::App* sub) {

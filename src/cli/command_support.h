@@ -37,13 +37,30 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
 /// vertices back; false when the output is not simple.
 bool report_repair(const Repair_report& r, const std::string& what);
 
+/// A file a command writes, with the flag that names it.
+struct Output_file {
+  std::string flag, path;
+};
+
+/// Refuses (exit 2, before anything is written) an output that is one of
+/// `inputs`, or that another output also names: the same file by identity
+/// (device and inode) when both exist, else the same absolute path, so that
+/// no spelling of a path (a link, "./", "..") overwrites an input.
+/// Empty paths are outputs not asked for.
+void refuse_overwriting(const std::vector<Output_file>& outputs, const std::vector<std::string>& inputs);
+
 /// --groups-svg and --weights-svg: the pictures of a spec's groups and of
 /// its propagated weights.
 struct Picture_flags {
   std::string groups_svg, weights_svg;
   void add_to(CLI::App* sub);
   void write(Spec_morph& session, double t) const;
+  /// The two as outputs.
+  std::vector<Output_file> outputs() const;
 };
+
+/// The spec file and the shape files it names.
+std::vector<std::string> spec_inputs(const std::string& spec_path, const Spec_morph& session);
 
 }  // namespace polyblend::cli
 

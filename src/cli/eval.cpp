@@ -1,6 +1,7 @@
 // polyblend eval: the quality of a morph through the shapes, for the linear
 // blend, the hierarchical blend and the hierarchical blend with repair
 // (doc/quality.md).
+#include "command_support.h"
 #include "commands.h"
 #include "session.h"
 #include "shape_files.h"
@@ -140,6 +141,7 @@ struct Eval_command {
   }
 
   int run() const {
+    refuse_overwriting({{"--strip", strip}}, inputs);
     const std::vector<Polygon_2d> shapes = shapes_to_blend(inputs);
     const Numeric_hierarchy h = make_numeric_hierarchy(build<Epick_hierarchy_traits>(inputs, shapes, construction));
     const Inputs in(shapes);

@@ -23,6 +23,7 @@ struct Hierarchy_command {
 
   template <class Traits>
   int run() const {
+    refuse_overwriting({{"--output", output}, {"--svg", svg}}, inputs);
     const std::vector<Polygon_2d> shapes = read_shape_files(inputs);
     const auto start = std::chrono::steady_clock::now();
     const Compatible_hierarchy_2<Traits> h = build<Traits>(inputs, shapes, construction);

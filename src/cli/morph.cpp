@@ -107,6 +107,15 @@ struct Morph_command {
     if (!numbered_files && extension != ".svg")
       throw CLI::ValidationError("--output",
                                  "a morph goes to an animated .svg or to numbered frames (frames/%04d.png)");
+    std::vector<Output_file> outputs;
+    if (numbered_files) {
+      const Frame_names names(target);
+      for (std::size_t k = 0; k < count; ++k) outputs.push_back({"--output", names(k)});
+    } else {
+      outputs.push_back({"--output", target});
+    }
+    for (const Output_file& picture : pictures.outputs()) outputs.push_back(picture);
+    refuse_overwriting(outputs, spec_inputs(spec_path, session));
     std::vector<Polygon_2d> all;
     const Progress_bar bar(count);
     bool all_simple = true;

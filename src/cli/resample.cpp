@@ -1,5 +1,6 @@
 // polyblend resample: outlines from files made into corresponding shapes
 // (corresponding_outlines), one .poly per input.
+#include "command_support.h"
 #include "commands.h"
 #include "shape_files.h"
 
@@ -93,6 +94,9 @@ struct Resample_command {
     if (!keep.empty()) options.anchors = parse_keep(keep, inputs);
     options.align_starts = !no_align;
     const std::vector<std::string> outputs = output_paths(inputs, directory);
+    std::vector<Output_file> files;
+    for (const std::string& output : outputs) files.push_back({"--output", output});
+    refuse_overwriting(files, inputs);
     const std::vector<Polygon_2d> outlines = read_shape_files(inputs);
     const std::vector<Polygon_2d> shapes =
         naming_files(inputs, [&] { return corresponding_outlines(outlines, n, options); });

@@ -21,7 +21,10 @@ void add_stats(CLI::App& app, int& exit_code) {
   sub->callback([cmd, &exit_code] {
     if (cmd->inputs.size() < 2) throw CLI::ValidationError("shapes", "give at least two shapes");
     const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);
-    std::cout << std::left << std::setw(48) << "shapes" << std::right << std::setw(8) << "levels" << std::setw(11)
+    // The table is written only once every row is built: a refused shape
+    // leaves no partial table behind.
+    std::ostringstream table;
+    table << std::left << std::setw(48) << "shapes" << std::right << std::setw(8) << "levels" << std::setw(11)
               << "triangles" << std::setw(10) << "inserted" << std::setw(9) << "d_max" << '\n';
     auto row = [&](const std::vector<std::size_t>& members) {
       std::vector<std::string> paths;
@@ -35,7 +38,7 @@ void add_stats(CLI::App& app, int& exit_code) {
       const auto h = build<Epick_hierarchy_traits>(paths, subset, cmd->construction);
       std::ostringstream d;
       d << std::fixed << std::setprecision(3) << h.statistics().d_max;
-      std::cout << std::left << std::setw(48) << label << std::right << std::setw(8) << h.level_count() << std::setw(11)
+      table << std::left << std::setw(48) << label << std::right << std::setw(8) << h.level_count() << std::setw(11)
                 << h.topology().triangles().size() << std::setw(10) << h.topology().inserted_vertex_count()
                 << std::setw(9) << d.str() << '\n';
     };
@@ -45,6 +48,7 @@ void add_stats(CLI::App& app, int& exit_code) {
     if (shapes.size() > 2)
       for (std::size_t a = 0; a < shapes.size(); ++a)
         for (std::size_t b = a + 1; b < shapes.size(); ++b) row({a, b});
+    std::cout << table.str();
     exit_code = success;
   });
 }

@@ -95,8 +95,7 @@ struct Prepared_outline {
 };
 
 Prepared_outline prepare(const Polygon_2d& input, std::size_t shape) {
-  const Simplicity_report report = check_simple(input);
-  if (!report) throw Invalid_input(shape, Invalid_input::npos, "the outline is not a simple polygon: " + report.reason);
+  require_simple(input, shape);
   Prepared_outline out{Measured_outline(input), false};
   if (!std::isfinite(out.outline.perimeter()))
     throw Invalid_input(shape, Invalid_input::npos,

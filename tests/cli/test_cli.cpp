@@ -527,3 +527,60 @@ TEST_F(Cli, ResampleRefusesAnOutlineBeyondTheRangeOfDoubles) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "beyond the range of doubles")) << r.output;
 }
+
+// An output is never one of the inputs, however it is spelled, nor the file
+// of another output; nothing is written then.
+TEST_F(Cli, OutputsNeverOverwriteInputs) {
+  const std::string square = write("square.poly", "4\n0 0\n1 0\n1 1\n0 1\n");
+  const std::string other = write("other.poly", "4\n0 0\n2 0\n2 2\n0 2\n");
+  std::filesystem::create_symlink(square, path("link.poly"));
+  std::filesystem::create_symlink(square, path("square.svg"));
+  const std::string spelled = (dir_ / ".." / dir_.filename() / "square.poly").string();
+  const std::string spec = write("spec.json", R"({"format": "polyblend.blend", "version": 1,
+    "shapes": [")" + square + R"(", ")" + other + R"("], "groups": [{"name": "all", "ranges": [[0, 3]]}],
+    "weights": {"all": [1, 1]}})");
+  const struct {
+    std::string arguments, expected;
+  } cases[] = {
+      {"blend " + square + " " + other + " -o " + square, "is the input " + square},
+      {"blend " + square + " " + other + " -o " + spelled, "is the input " + square},
+      {"blend " + square + " " + other + " -o " + path("link.poly"), "is the input " + square},
+      {"blend --spec " + spec + " -o " + other, "is the input " + other},
+      {"blend --spec " + spec + " -o " + path("b.svg") + " --groups-svg " + path("b.svg"),
+       "is also the file of --output"},
+      {"hierarchy " + square + " " + other + " -o " + path("h.json") + " --svg " + path("h.json"),
+       "is also the file of --output"},
+      {"hierarchy " + square + " " + other + " -o " + other, "is the input " + other},
+      {"morph " + spec + " --frames 2 -o " + path("square.svg"), "is the input " + square},
+      {"morph " + spec + " --frames 2 -o '" + path("%d.svg") + "' --weights-svg " + path("1.svg"),
+       "is also the file of --output"},
+      {"resample " + square + " " + other + " -n 8 -o " + dir_.string(), "is the input " + square},
+      {"eval " + square + " " + other + " --frames 3 --strip " + square, "is the input " + square},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = run(c.arguments);
+    EXPECT_EQ(r.code, 2) << c.arguments << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, c.expected)) << c.arguments << ": " << r.output;
+  }
+  EXPECT_EQ(file_text(square), "4\n0 0\n1 0\n1 1\n0 1\n");
+  EXPECT_EQ(file_text(other), "4\n0 0\n2 0\n2 2\n0 2\n");
+  EXPECT_FALSE(std::filesystem::exists(path("h.json")));
+  EXPECT_FALSE(std::filesystem::exists(path("b.svg")));
+}
+
+// Every command takes simple polygons, and refuses before it writes.
+TEST_F(Cli, NonSimpleShapesAreRefusedByEveryCommandBeforeAnyOutput) {
+  const std::string square = write("square.poly", "4\n0 0\n1 0\n1 1\n0 1\n");
+  const std::string bowtie = write("bowtie.poly", "4\n0 0\n1 1\n1 0\n0 1\n");
+  const std::string pinched = write("pinched.poly", "6\n0 0\n2 0\n1 1\n2 2\n0 2\n1 1\n");
+  for (const std::string& bad : {bowtie, pinched}) {
+    const Outcome distance = run("distance " + square + " " + bad);
+    EXPECT_EQ(distance.code, 2) << distance.output;
+    EXPECT_TRUE(contains(distance.output, bad)) << distance.output;
+    EXPECT_TRUE(contains(distance.output, "not a simple polygon")) << distance.output;
+  }
+  const Outcome stats = run("stats " + square + " " + square + " " + bowtie);
+  EXPECT_EQ(stats.code, 2) << stats.output;
+  EXPECT_FALSE(contains(stats.output, "levels")) << stats.output;
+  EXPECT_EQ(std::count(stats.output.begin(), stats.output.end(), '\n'), 1) << stats.output;
+}

@@ -30,6 +30,11 @@ struct Simplicity_report {
 /// for K pairs of edges whose x ranges overlap (a small multiple of N for outlines).
 Simplicity_report check_simple(const Polygon_2d& polygon);
 
+/// Throws Invalid_input naming `shape` when `polygon` is not simple
+/// (check_simple), with the edges that meet: the one rule of every
+/// operation that takes outlines as they are.
+void require_simple(const Polygon_2d& polygon, std::size_t shape);
+
 }  // namespace polyblend
 
 #endif
