@@ -44,15 +44,19 @@ struct Bezier {
 
 // An elliptical arc in centre form (SVG implementation notes F.6.5): the
 // point of angle a is centre + R(phi) (rx cos a, ry sin a), for a from
-// `start` to `start + sweep`.
+// `start` to `start + sweep`. Points are taken relative to the arc's first
+// point, never to the centre: an arc of a huge radius is nearly straight,
+// and its points would be the difference of two huge numbers.
 struct Centre_arc {
-  Point_2d centre;
+  Point_2d from;
   double rx = 0, ry = 0, cos_phi = 1, sin_phi = 0, start = 0, sweep = 0;
 
   Point_2d point_at(double t) const {  // t in [0, 1], like a Bezier's parameter
-    const double a = start + t * sweep;
-    const double x = rx * std::cos(a), y = ry * std::sin(a);
-    return {centre.x + cos_phi * x - sin_phi * y, centre.y + sin_phi * x + cos_phi * y};
+    // (cos a - cos a0, sin a - sin a0) = 2 sin(d / 2) (-sin m, cos m), with
+    // d = a - a0 and m = a0 + d / 2: of the size of the chord, exactly.
+    const double d = t * sweep, m = start + d / 2, k = 2 * std::sin(d / 2);
+    const double x = -rx * k * std::sin(m), y = ry * k * std::cos(m);
+    return {from.x + cos_phi * x - sin_phi * y, from.y + sin_phi * x + cos_phi * y};
   }
 };
 
@@ -69,31 +73,35 @@ struct Subpath {
 };
 
 // F.6.5, steps 1 to 4, after the radii have been made non-negative and
-// nonzero and the end points distinct (F.6.2, F.6.6).
+// nonzero and the end points distinct (F.6.2, F.6.6). Everything is in units
+// of the radii, so that no power of a huge radius overflows.
 Centre_arc centre_form(const Point_2d& from, const Point_2d& to, double rx, double ry, double degrees, bool large_arc,
                        bool sweep) {
   Centre_arc arc;
+  arc.from = from;
   const double phi = std::fmod(degrees, 360.0) * pi / 180.0;
   arc.cos_phi = std::cos(phi);
   arc.sin_phi = std::sin(phi);
   const double hx = (from.x - to.x) / 2, hy = (from.y - to.y) / 2;
   const double x1 = arc.cos_phi * hx + arc.sin_phi * hy, y1 = -arc.sin_phi * hx + arc.cos_phi * hy;
-  const double lambda = (x1 * x1) / (rx * rx) + (y1 * y1) / (ry * ry);
+  const double lambda = (x1 / rx) * (x1 / rx) + (y1 / ry) * (y1 / ry);
   if (lambda > 1) {  // F.6.6: radii too small to reach the end point are scaled up
     rx *= std::sqrt(lambda);
     ry *= std::sqrt(lambda);
   }
-  const double rx2 = rx * rx, ry2 = ry * ry;
-  const double ratio = (rx2 * ry2 - rx2 * y1 * y1 - ry2 * x1 * x1) / (rx2 * y1 * y1 + ry2 * x1 * x1);
-  const double coefficient = (large_arc == sweep ? -1 : 1) * std::sqrt(std::max(0.0, ratio));
-  const double cx = coefficient * rx * y1 / ry, cy = -coefficient * ry * x1 / rx;
-  arc.centre = {arc.cos_phi * cx - arc.sin_phi * cy + (from.x + to.x) / 2,
-                arc.sin_phi * cx + arc.cos_phi * cy + (from.y + to.y) / 2};
+  // The half chord p in units of the radii, of length h, and the centre
+  // sqrt(1 - h^2) (p_y, -p_x) / h in them too: with the unit vector p / h,
+  // no square of a tiny h underflows.
+  const double px = x1 / rx, py = y1 / ry, h = std::hypot(px, py);
+  const double coefficient = (large_arc == sweep ? -1 : 1) * std::sqrt(std::max(0.0, (1 - h) * (1 + h)));
+  const double cx = coefficient * (py / h), cy = -coefficient * (px / h);
   arc.rx = rx;
   arc.ry = ry;
-  const double ux = (x1 - cx) / rx, uy = (y1 - cy) / ry, vx = (-x1 - cx) / rx, vy = (-y1 - cy) / ry;
+  // u and v, the directions from the centre to the end points, differ by
+  // exactly -2 (px, py): their cross product comes from that difference.
+  const double ux = px - cx, uy = py - cy, vx = -px - cx, vy = -py - cy;
   arc.start = std::atan2(uy, ux);
-  arc.sweep = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  arc.sweep = std::atan2(ux * (-2 * py) - uy * (-2 * px), ux * vx + uy * vy);
   if (!sweep && arc.sweep > 0) arc.sweep -= 2 * pi;
   if (sweep && arc.sweep < 0) arc.sweep += 2 * pi;
   return arc;
@@ -372,9 +380,12 @@ std::size_t piece_count(const Bezier& bezier, double tolerance) {
 // A chord spanning the angle step s of a circle of radius r is at most
 // r (1 - cos(s / 2)) away from it; the ellipse, an affine image of the
 // circle, is within that bound for r = max(rx, ry).
+// r (1 - cos(s / 2)) = 2 r sin^2(s / 4) gives the step without the
+// cancellation of 1 - tolerance / r for a large r: an arc whose sagitta is
+// below the tolerance is its chord.
 std::size_t piece_count(const Centre_arc& arc, double tolerance) {
   const double r = std::max(arc.rx, arc.ry);
-  const double step = 2 * std::acos(std::max(-1.0, 1 - tolerance / r));
+  const double step = 4 * std::asin(std::min(1.0, std::sqrt(tolerance / r / 2)));
   return piece_count(std::abs(arc.sweep) / step);
 }
 

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -352,6 +353,31 @@ TEST(Svg_path, RotatedEllipticalArcs) {
   // a rounding error), hence 1e-6.
   for (const Point_2d& q : p) EXPECT_NEAR(q.x * q.x / 25 + q.y * q.y / 100, 1.0, 1e-6);
   EXPECT_NEAR(signed_area(p), pi * 50, pi * 50 * 0.01);
+}
+
+// Arcs of large radii are nearly straight: their points are taken relative
+// to an end point, so they stay on the arc (a radius of 1e17 made a point
+// 100 units off a 10 x 10 square), and one whose sagitta is below the
+// tolerance is its chord.
+TEST(Svg_path, ArcsOfLargeRadiiStayOnTheArc) {
+  for (const double r : {20.0, 1e3, 1e6, 1e9}) {
+    std::ostringstream d;
+    d << std::setprecision(17) << "M0 0 L10 0 A " << r << ' ' << r << " 0 0 1 10 10 L0 10 Z";
+    const Polygon_2d p = svg(d.str(), svg_coordinates(0.1 / r));  // some ten pieces at every radius
+    // A point of the circle through (10, 0) and (10, 10) at height y lies
+    // (25 - (y - 5)^2) / (sqrt(r^2 - (y - 5)^2) + sqrt(r^2 - 25)) off the chord.
+    std::size_t on_the_arc = 0;
+    for (const Point_2d& q : p) {
+      if (q.x < 5 || q.y <= 0 || q.y >= 10) continue;
+      const double e = q.y - 5, off = (25 - e * e) / (std::sqrt(r * r - e * e) + std::sqrt(r * r - 25));
+      EXPECT_NEAR(std::abs(q.x - 10), off, 1e-12 + 1e-9 * off) << r << " at y " << q.y;
+      ++on_the_arc;
+    }
+    EXPECT_GE(on_the_arc, 5u) << r;
+  }
+  const Polygon_2d square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  for (const char* r : {"1e17", "1e100", "1e300", "1.7e308"})
+    EXPECT_EQ(svg(std::string("M0 0 L10 0 A ") + r + " " + r + " 0 0 1 10 10 L0 10 Z"), square) << r;
 }
 
 TEST(Svg_path, DegenerateArcs) {
