@@ -7,16 +7,19 @@
 // on small integer grids scaled anywhere from subnormal to near-overflow
 // magnitudes; the bytes left over are the weights. Shapes that are not
 // valid are refused with Invalid_input, which is fine; a hierarchy that the
-// exact verifier rejects is a bug, and so are a blend that is not finite
-// and any crash.
+// exact verifier rejects is a bug, and so are a blend that is not finite, a
+// shape of weight 1 that does not come out exactly, a repaired blend that
+// is not simple and any crash.
 #include "fuzz_input.h"
 
+#include <polyblend/base/check_simple.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -84,8 +87,19 @@ void polyblend_fuzz::construct_blend(const std::uint8_t* data, std::size_t size)
     // Refused with Invalid_input where doubles cannot hold the blend; finite otherwise.
     const polyblend::Numeric_hierarchy numeric = polyblend::make_numeric_hierarchy(h);
     polyblend::Blender blender(numeric, polyblend::Blender_options{c.repair});
-    for (const bool scaling : {false, true})
-      if (!finite(blender.blend(c.weights, scaling))) violated("a blend has a point that is not finite");
+    for (const bool scaling : {false, true}) {
+      const polyblend::Polygon_2d& blend = blender.blend(c.weights, scaling);
+      if (!finite(blend)) violated("a blend has a point that is not finite");
+      if (c.repair && !polyblend::check_simple(blend)) violated("a repaired blend is not simple");
+    }
+    for (std::size_t s = 0; s < c.shapes.size(); ++s) {
+      std::vector<double> unit(c.shapes.size(), 0.0);
+      unit[s] = 1.0;
+      const polyblend::Polygon_2d& blend = blender.blend(unit, false);
+      for (std::size_t v = 0; v < blend.size(); ++v)
+        if (blend[v].x != c.shapes[s][v].x() || blend[v].y != c.shapes[s][v].y())
+          violated("shape " + std::to_string(s) + " of weight 1 does not come out exactly");
+    }
   });
 }
 

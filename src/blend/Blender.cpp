@@ -507,25 +507,69 @@ template <bool traced>
 void Blender_engine::frame(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   report_ = {};
   reconstruct<traced>(f, stop_level, trace);
+  // One shape of weight 1 is that shape, exactly: the reconstruction would
+  // give it up to rounding, which can make close edges of a near-degenerate
+  // shape meet, and the repair would then move it.
+  if (const std::size_t s = sole_shape(f); s != npos) {
+    const Polygon_2d& shape = hierarchy_.points(s);
+    for (std::size_t v = 0; v < shape.size(); ++v) state_[2 * v] = shape[v].x, state_[2 * v + 1] = shape[v].y;
+    return;
+  }
   if (repair_) unrepaired_.assign(state_.begin(), state_.end());
   place_polygon(f, stop_level);
   if (!repair_ || level_is_simple(stop_level)) return;
+  plain_.assign(state_.begin(), state_.end());
   report_.repaired = true;
   reconstruct_repaired<traced>(f, stop_level, trace);  // sets report_.simple
   if (report_.simple) {
     with_level_ids(stop_level, [&](const auto& ids) { blend_linearly(f, ids); });
     repair_->return_to_unrepaired(state_.data(), unrepaired_.data(), linear_.data(), report_);
   }
-  if (options_.placement == Placement::paper || !report_.simple) return;
-  // The placement is a rigid motion in doubles: its rounding can make close
-  // edges meet, or lose detail far smaller than the polygon's distance from
-  // the origin, so the placed polygon is checked again and the repaired one
-  // kept where the reconstruction put it when the placed one is not simple.
+  if (options_.placement != Placement::paper && report_.simple) place_repaired(f, stop_level);
+  report_.largest_move = largest_move(stop_level);
+}
+
+// The placement is a rigid motion in doubles: its rounding can make close
+// edges meet, or lose detail far smaller than the polygon's distance from
+// the origin, so the placed polygon is checked again and the repaired one
+// kept where the reconstruction put it when the placed one is not simple.
+void Blender_engine::place_repaired(const Frame_weights& f, int stop_level) {
   unplaced_.assign(state_.begin(), state_.end());
   place_polygon(f, stop_level);
   if (level_is_simple(stop_level)) return;
   state_.swap(unplaced_);
   report_.placed = false;
+}
+
+// The shape whose weight is the only nonzero one in every triangle, or npos.
+std::size_t Blender_engine::sole_shape(const Frame_weights& f) const {
+  const std::size_t n = hierarchy_.shape_count(), rows = f.pair_stride == 0 ? 1 : hierarchy_.triangle_count();
+  std::size_t sole = npos;
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double* w = f.shape + (k / 2 * f.pair_stride) * 2 + k % 2;
+    for (std::size_t s = 0; s < n; ++s) {
+      if (w[2 * s] == 0) continue;
+      if (sole != npos && sole != s) return npos;
+      sole = s;
+    }
+  }
+  return sole;
+}
+
+// The largest distance of a vertex of the polygon of `stop_level` from its
+// place in the plain blend, in units of the plain blend's bounding-box diagonal.
+double Blender_engine::largest_move(int stop_level) const {
+  double largest = 0, xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+  with_level_ids(stop_level, [&](const auto& ids) {
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const std::size_t v = ids[i];
+      const double x = plain_[2 * v], y = plain_[2 * v + 1];
+      xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+      largest = std::max(largest, std::hypot(state_[2 * v] - x, state_[2 * v + 1] - y));
+    }
+  });
+  const double diagonal = std::hypot(xmax - xmin, ymax - ymin);
+  return diagonal > 0 && std::isfinite(diagonal) ? largest / diagonal : 0.0;
 }
 
 void Blender_engine::place_polygon(const Frame_weights& f, int stop_level) {

@@ -93,6 +93,9 @@ class Blender_engine {
   template <bool traced, bool scaled, bool in_slot_order>
   void place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
   const Polygon_2d& output();
+  void place_repaired(const Frame_weights& f, int stop_level);
+  std::size_t sole_shape(const Frame_weights& f) const;
+  double largest_move(int stop_level) const;
 
   const Numeric_hierarchy hierarchy_;  // a copy: it shares the data, which never changes
   const Numeric_layout& layout_;
@@ -109,6 +112,7 @@ class Blender_engine {
   std::vector<Point_2d> linear_;     // per vertex id, its linear blend in the frame
   std::vector<double> unplaced_;     // a repaired frame's state_ before its placement
   std::vector<double> unrepaired_;   // with repair on, the plain reconstruction before its placement
+  std::vector<double> plain_;        // a repaired frame's plain blend, in place
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
   // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,

@@ -137,6 +137,9 @@ bool report_repair(const Repair_report& r, const std::string& what) {
     std::cerr << "polyblend: note: " << what << ": " << r.vertices_pulled_toward_heaviest_shape
               << " vertices of the output were pulled " << percent(r.pull_toward_heaviest_shape)
               << " toward the heaviest shape to make it simple\n";
+  if (r.largest_move > 0.01)
+    std::cerr << "polyblend: note: " << what << ": the repair moved a vertex by " << percent(r.largest_move)
+              << " of the size of the plain blend\n";
   if (!r.placed)
     std::cerr << "polyblend: note: " << what
               << ": moved into place, the repaired blend touched itself in doubles; it is left where the paper's "
@@ -168,8 +171,8 @@ void refuse_overwriting(const std::vector<Output_file>& outputs, const std::vect
                                                  "; writing it would destroy it (choose another output)");
     for (std::size_t j = 0; j < k; ++j)
       if (!outputs[j].path.empty() && same_file(out.path, outputs[j].path))
-        throw CLI::ValidationError(out.flag, "'" + out.path + "' is also the file of " + outputs[j].flag +
-                                                 "; give each output its own file");
+        throw CLI::ValidationError(
+            out.flag, "'" + out.path + "' is also the file of " + outputs[j].flag + "; give each output its own file");
   }
 }
 

@@ -119,6 +119,28 @@ INSTANTIATE_TEST_SUITE_P(Sets, Repair_corpus, ::testing::ValuesIn(polyblend_test
 
 // Paper Fig. 15: a blend of simple shapes that self-intersects, and the same
 // blend with repair, which is simple and differs from it.
+// One shape of weight 1 is that shape to the bit, with repair or without,
+// at every level: the reconstruction alone gives it up to rounding, and on
+// a near-degenerate shape the repair then moved it (14% on a mixed-scale input).
+TEST_P(Repair_corpus, UnitWeightsGiveEachShapeExactly) {
+  const Numeric_hierarchy& h = corpus_hierarchy(GetParam());
+  for (const bool repair : {false, true}) {
+    Blender blender(h, Blender_options{repair});
+    for (std::size_t s = 0; s < h.shape_count(); ++s) {
+      std::vector<double> w(h.shape_count(), 0.0);
+      w[s] = 2.5;  // normalised to 1
+      const Polygon_2d shape(h.points(s).begin(), h.points(s).begin() + h.input_vertex_count());
+      EXPECT_TRUE(same_bits(blender.blend(w), shape)) << "shape " << s << ", repair " << repair;
+      EXPECT_FALSE(blender.repair_report().repaired);
+      EXPECT_TRUE(same_bits(blender.blend(w, true), shape)) << "shape " << s << " with scaling";
+      const int level = h.level_count() / 2;
+      const Level_polygon coarse = blender.blend_level(Triangle_weights::uniform(h, w, false), level);
+      for (std::size_t i = 0; i < coarse.ids.size(); ++i)
+        EXPECT_EQ(coarse.points[i], h.points(s)[coarse.ids[i]]) << "level " << level << ", vertex " << coarse.ids[i];
+    }
+  }
+}
+
 TEST(Repair, SelfIntersectingBlendBecomesSimple) {
   const Numeric_hierarchy& h = corpus_hierarchy("jet-spider-n300", Removal_schedule::greedy);
   Blender plain(h), repaired(h, Blender_options{true});
@@ -131,6 +153,11 @@ TEST(Repair, SelfIntersectingBlendBecomesSimple) {
   EXPECT_TRUE(r.repaired);
   EXPECT_GT(r.base_vertices_pulled + r.detail_vertices_pulled, 0u);
   EXPECT_FALSE(same_bits(before, after));
+  double largest = 0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    largest = std::max(largest, polyblend_test::distance(before[i], after[i]));
+  EXPECT_GT(r.largest_move, 0.0);
+  EXPECT_NEAR(r.largest_move, largest / bounding_box_diagonal(before), 1e-12);
   std::printf(
       "[ info     ] jet-spider at (0.5, 0.5): %zu base and %zu detail vertices pulled back, "
       "%zu drops deferred\n",

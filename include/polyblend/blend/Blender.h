@@ -143,6 +143,11 @@ struct Repair_report {
   /// polygon, moved so in doubles, was not simple (its rounding made close
   /// edges meet): it is then where the paper's placement puts it.
   bool placed = true;
+  /// How far the repair moved the output: the largest distance of a vertex
+  /// from its place in the plain blend, as a share of the plain blend's
+  /// bounding-box diagonal (0 when the plain blend was simple; also 0 when
+  /// it left the doubles' range, which has no size to compare with).
+  double largest_move = 0;
 };
 
 /// Blends the shapes of a Numeric_hierarchy, of which it keeps a copy (which
