@@ -1,5 +1,5 @@
-#include <polyblend/base/check_simple.h>
 #include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/check_simple.h>
 
 #include "base/Simplicity_sweep.h"
 

@@ -20,13 +20,12 @@ void add_distance(CLI::App& app, int& exit_code) {
   sub->add_flag("--details", cmd->details, "Also print the optimal shift and rotation");
   sub->callback([cmd, &exit_code] {
     const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);
-    const Turning_distance_result r =
-        naming_files(cmd->inputs, [&] {
-          // The distance is defined for any closed polyline, but every command
-          // takes the same shapes: simple polygons.
-          for (std::size_t s = 0; s < shapes.size(); ++s) require_simple(shapes[s], s);
-          return turning_function_distance_details(shapes[0], shapes[1]);
-        });
+    const Turning_distance_result r = naming_files(cmd->inputs, [&] {
+      // The distance is defined for any closed polyline, but every command
+      // takes the same shapes: simple polygons.
+      for (std::size_t s = 0; s < shapes.size(); ++s) require_simple(shapes[s], s);
+      return turning_function_distance_details(shapes[0], shapes[1]);
+    });
     std::cout << format_double(r.distance) << '\n';
     if (cmd->details)
       std::cout << "shift " << format_double(r.shift) << "\nrotation " << format_double(r.rotation) << '\n';

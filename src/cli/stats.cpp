@@ -25,7 +25,7 @@ void add_stats(CLI::App& app, int& exit_code) {
     // leaves no partial table behind.
     std::ostringstream table;
     table << std::left << std::setw(48) << "shapes" << std::right << std::setw(8) << "levels" << std::setw(11)
-              << "triangles" << std::setw(10) << "inserted" << std::setw(9) << "d_max" << '\n';
+          << "triangles" << std::setw(10) << "inserted" << std::setw(9) << "d_max" << '\n';
     auto row = [&](const std::vector<std::size_t>& members) {
       std::vector<std::string> paths;
       std::vector<Polygon_2d> subset;
@@ -39,8 +39,8 @@ void add_stats(CLI::App& app, int& exit_code) {
       std::ostringstream d;
       d << std::fixed << std::setprecision(3) << h.statistics().d_max;
       table << std::left << std::setw(48) << label << std::right << std::setw(8) << h.level_count() << std::setw(11)
-                << h.topology().triangles().size() << std::setw(10) << h.topology().inserted_vertex_count()
-                << std::setw(9) << d.str() << '\n';
+            << h.topology().triangles().size() << std::setw(10) << h.topology().inserted_vertex_count() << std::setw(9)
+            << d.str() << '\n';
     };
     std::vector<std::size_t> all(shapes.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
