@@ -177,6 +177,9 @@ void read_header(const Reader& r, const Json& root) {
 
 std::vector<std::string> read_shapes(const Reader& r, const Json& root) {
   const Json& shapes = r.array(r.required(root, "", "shapes"), "shapes", "file names");
+  if (shapes.size() > max_shapes)
+    r.fail("shapes", std::to_string(shapes.size()) + " shapes, more than the " + std::to_string(max_shapes) +
+                         " that polyblend blends");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const std::string path = json_element("shapes", i);

@@ -2,9 +2,18 @@
 // where shapes differ, none added where they do not.
 #include "test_support.h"
 
+#include <polyblend/base/check_simple.h>
+#include <polyblend/base/limits.h>
+#include <polyblend/correspondence/Turning_function_2.h>
+#include <polyblend/correspondence/resample.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
 
 using namespace polyblend;
 using namespace polyblend_test;
@@ -89,4 +98,93 @@ TEST(Size_restriction, ExactKernelHierarchiesVerify) {
   const Compatible_hierarchy_2<Epeck_hierarchy_traits> h(load_set<Epeck>("jet-spider-n300"));
   EXPECT_GT(h.statistics().size_refinement_vertices, 0u);
   EXPECT_TRUE(verify_hierarchy(h));
+}
+
+namespace {
+
+// A star-shaped polygon of n vertices with random radii in [0.3, 1].
+Polygon_2d star(std::size_t n, CGAL::Random& random) {
+  Polygon_2d p;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = (static_cast<double>(k) + 0.9 * random.get_double()) * 2 * M_PI / static_cast<double>(n);
+    const double radius = random.get_double(0.3, 1.0);
+    p.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+  }
+  return p;
+}
+
+double largest_of_every_pair(const std::vector<Polygon_2d>& shapes) {
+  double largest = 0;
+  for (std::size_t a = 0; a < shapes.size(); ++a)
+    for (std::size_t b = a + 1; b < shapes.size(); ++b)
+      largest = std::max(largest, turning_function_distance(shapes[a], shapes[b]));
+  return largest;
+}
+
+}  // namespace
+
+// Up to exact_d_max_shapes shapes, d_max is the largest distance of every
+// pair; beyond, the two linear sweeps give at least half of it and never
+// more, whatever the thread count.
+TEST(Size_restriction, DmaxOfManyShapesIsWithinAFactorOfTwo) {
+  CGAL::Random random(5);
+  for (const std::size_t count : {std::size_t{2}, exact_d_max_shapes, exact_d_max_shapes + 1, std::size_t{40}}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<Polygon_2d> shapes;
+      for (std::size_t s = 0; s < count; ++s) shapes.push_back(star(5 + random.get_int(0, 20), random));
+      const double exact = largest_of_every_pair(shapes), d_max = largest_turning_distance(shapes, 4000, 1);
+      EXPECT_EQ(largest_turning_distance(shapes, 4000, 3), d_max) << count;
+      if (count <= exact_d_max_shapes) {
+        EXPECT_EQ(d_max, exact) << count;
+      } else {
+        EXPECT_LE(d_max, exact) << count;
+        EXPECT_GE(d_max, exact / 2) << count;
+      }
+    }
+  }
+}
+
+// A comb of thin teeth folds back when resampled coarsely: finer copies are
+// tried, up to four times the size, then the shape itself if it is no
+// larger; a larger one is refused rather than measured in quadratic time.
+TEST(Size_restriction, DmaxNeverMeasuresAHugeShapeThatFoldsWhenResampled) {
+  Polygon_2d comb{{0, -1}};
+  const std::size_t teeth = 60;
+  for (std::size_t k = 0; k < teeth; ++k) {
+    const double x = static_cast<double>(k);
+    comb.insert(comb.end(), {{x, 0}, {x, 10}, {x + 0.01, 10}, {x + 0.01, 0}});
+  }
+  comb.push_back({static_cast<double>(teeth), -1});
+  ASSERT_TRUE(check_simple(comb));
+  CGAL::Random random(1);
+  const std::vector<Polygon_2d> pair{comb, star(40, random)};  // a star: its copies turn once
+  const std::size_t n = comb.size();
+  const auto folds = [&](std::size_t size) {
+    if (size >= n) return false;
+    const Polygon_2d copy = resample_by_arc_length(comb, size);
+    double turn = 0;
+    for (std::size_t i = 0; i < size; ++i) {
+      const Point_2d &a = copy[(i + size - 1) % size], &b = copy[i], &c = copy[(i + 1) % size];
+      turn += std::atan2((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x),
+                         (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y));
+    }
+    return std::abs(std::abs(turn) - 2 * M_PI) > 1e-6;
+  };
+  // A size whose copies fold at 1, 2 and 4 times it: refused.
+  std::size_t refused = 0, measured_whole = 0;
+  for (std::size_t size = 4; 4 * size < n && !refused; ++size)
+    if (folds(size) && folds(2 * size) && folds(4 * size)) refused = size;
+  // A size whose copies fold until they would not be smaller than the shape: measured whole.
+  for (std::size_t size = (n + 3) / 4; size < n && !measured_whole; ++size)
+    if (folds(size) && (2 * size >= n || folds(2 * size))) measured_whole = size;
+  ASSERT_NE(refused, 0u);
+  ASSERT_NE(measured_whole, 0u);
+  EXPECT_EQ(largest_turning_distance(pair, measured_whole, 1), turning_function_distance(pair[0], pair[1]));
+  try {
+    largest_turning_distance(pair, refused, 1);
+    ADD_FAILURE() << "a comb whose copies of " << refused << " to " << 4 * refused << " points fold was measured";
+  } catch (const Invalid_input& e) {
+    EXPECT_EQ(e.shape(), 0u);
+    EXPECT_NE(e.reason().find("give d_max (--dmax)"), std::string::npos) << e.reason();
+  }
 }

@@ -4,11 +4,13 @@
 // and test_cli.cpp.)
 #include "test_support.h"
 
+#include <polyblend/base/limits.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/io/blend_spec.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
+#include <polyblend/io/shape_file.h>
 
 #include <gtest/gtest.h>
 
@@ -216,6 +218,21 @@ TEST(Hostile_json, SpecNumbersBeyondTheRangeOfDoubles) {
               [](std::istream& in) { read_blend_spec(in, "s.json"); }),
       "s.json: a number is beyond the range of doubles ([json.exception.out_of_range.406] number overflow parsing "
       "'-1e999')");
+}
+
+// More shapes than max_shapes are refused before a file is read.
+TEST(Hostile_json, MoreShapesThanTheCap) {
+  std::string shapes;
+  for (std::size_t s = 0; s <= max_shapes; ++s) shapes += std::string(s ? ", " : "") + "\"missing.poly\"";
+  EXPECT_EQ(refusal("{\"format\": \"polyblend.blend\", \"version\": 1, \"shapes\": [" + shapes + "]}",
+                    [](std::istream& in) { read_blend_spec(in, "s.json"); }),
+            "s.json: shapes: 1025 shapes, more than the 1024 that polyblend blends");
+  try {
+    read_shape_files(std::vector<std::string>(max_shapes + 1, "missing.poly"));
+    ADD_FAILURE() << "1025 shape files were read";
+  } catch (const File_error& e) {
+    EXPECT_STREQ(e.what(), "1025 shape files, more than the 1024 that polyblend blends");
+  }
 }
 
 TEST(Hostile_json, CyclesInParentsAreInvalid) {

@@ -35,6 +35,16 @@ constexpr std::size_t max_json_object_members = 10'000;
 /// `--strip`): every frame is kept until the output is written.
 constexpr std::size_t max_frames = 10'000;
 
+/// The most shapes a set may have (a spec's `shapes`, the shape files of a
+/// command): a construction tests every removal in every shape, and the
+/// view and the morph keep them all.
+constexpr std::size_t max_shapes = 1024;
+
+/// d_max is the largest distance over every pair of shapes up to this many
+/// shapes; beyond, two sweeps linear in the shape count give at least half
+/// of it (largest_turning_distance).
+constexpr std::size_t exact_d_max_shapes = 16;
+
 /// The largest coordinate magnitude that the blend takes: its edge lengths
 /// square differences of coordinates and its triangle heights multiply four
 /// lengths, in doubles (doc/blending.md, limits). Numeric_hierarchy refuses

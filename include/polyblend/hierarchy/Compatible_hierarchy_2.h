@@ -67,7 +67,10 @@ struct Compatible_hierarchy_options {
   std::optional<double> d_max;
   /// Shapes with more vertices than this are resampled by arc length to this
   /// many for computing d_max, which costs O(m n log(m n)) per pair; a
-  /// resampled copy that folds back (its total turn is not 2 pi) is not used.
+  /// resampled copy that folds back (its total turn is not 2 pi) is not used,
+  /// and copies of twice and four times the size are tried. A shape still
+  /// folding at four times the size is used whole if it is no larger, else
+  /// refused with Invalid_input (give d_max instead).
   std::size_t d_max_resample_size = 4000;
   /// The most threads that computing d_max may use, the calling one
   /// included: its pairs of shapes are shared among them. 0, the default,
@@ -159,7 +162,10 @@ class Compatible_hierarchy_2 {
 };
 
 /// The largest turning-function distance between two of `shapes` (0 for one
-/// shape), on copies resampled to `resample_size` vertices where larger.
+/// shape), on copies resampled to `resample_size` vertices where larger
+/// (Compatible_hierarchy_options::d_max_resample_size). Over every pair for
+/// up to exact_d_max_shapes shapes; beyond, in time linear in the shape
+/// count, a value between half the largest distance and the largest.
 /// The pairs are computed on up to `threads` threads, the calling one
 /// included (0: std::thread::hardware_concurrency()); the result does not
 /// depend on how many.
