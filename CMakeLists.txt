@@ -27,7 +27,6 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Three libraries, one per world (doc/index.md):
 #  - polyblend::numeric: points in doubles, correspondence, the numeric copy
@@ -125,7 +124,7 @@ add_library(polyblend_cli_support STATIC
 )
 target_include_directories(polyblend_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(polyblend_cli_support PUBLIC polyblend polyblend_pictures CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+  PRIVATE nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
 target_compile_options(polyblend_cli_support PRIVATE -Wall -Wextra)
 
 add_executable(polyblend_cli

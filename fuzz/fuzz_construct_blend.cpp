@@ -24,21 +24,9 @@
 
 namespace {
 
+using polyblend_fuzz::Byte_source;
 using Traits = polyblend::Epick_hierarchy_traits;
 using Point = Traits::Point_2;
-
-class Byte_source {
- public:
-  Byte_source(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  bool empty() const { return at_ == size_; }
-  std::uint8_t next() { return empty() ? 0 : data_[at_++]; }
-  std::int8_t next_signed() { return static_cast<std::int8_t>(next()); }
-
- private:
-  const std::uint8_t* data_;
-  std::size_t size_;
-  std::size_t at_ = 0;
-};
 
 struct Case {
   std::vector<std::vector<Point>> shapes;
@@ -55,13 +43,9 @@ Case decode(Byte_source& bytes) {
   c.repair = (header & 4) != 0;
   const std::size_t vertex_count = 3 + bytes.next() % 10;
   for (std::size_t s = 0; s < shape_count; ++s) {
-    const int exponent = bytes.next_signed() * 8;  // 2^-1024 .. 2^1016: subnormal to near the largest double
     c.shapes.emplace_back();
-    for (std::size_t v = 0; v < vertex_count; ++v) {
-      const double x = std::ldexp(bytes.next_signed(), exponent);
-      const double y = std::ldexp(bytes.next_signed(), exponent);
-      c.shapes.back().emplace_back(x, y);
-    }
+    for (const polyblend::Point_2d& p : polyblend_fuzz::grid_outline(bytes, vertex_count))
+      c.shapes.back().emplace_back(p.x, p.y);
   }
   for (std::size_t s = 0; s < shape_count; ++s) c.weights.push_back(bytes.empty() ? 1.0 : bytes.next() / 255.0);
   return c;

@@ -7,7 +7,9 @@
 
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -24,6 +26,37 @@ void svg_path(const std::uint8_t* data, std::size_t size);
 void blend_spec(const std::uint8_t* data, std::size_t size);
 void hierarchy_json(const std::uint8_t* data, std::size_t size);
 void construct_blend(const std::uint8_t* data, std::size_t size);
+void resample(const std::uint8_t* data, std::size_t size);
+void turning_distance(const std::uint8_t* data, std::size_t size);
+void spec_blend(const std::uint8_t* data, std::size_t size);
+void svg_document(const std::uint8_t* data, std::size_t size);
+void view_request(const std::uint8_t* data, std::size_t size);
+
+// The fuzzer's bytes read one at a time; zeros once they run out.
+class Byte_source {
+ public:
+  Byte_source(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  bool empty() const { return at_ == size_; }
+  std::uint8_t next() { return empty() ? 0 : data_[at_++]; }
+  std::int8_t next_signed() { return static_cast<std::int8_t>(next()); }
+
+ private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t at_ = 0;
+};
+
+// An outline of `count` vertices on a signed-byte grid scaled by 2^(8 e),
+// e the next signed byte: from subnormal to near-overflow magnitudes.
+inline polyblend::Polygon_2d grid_outline(Byte_source& bytes, std::size_t count) {
+  const int exponent = bytes.next_signed() * 8;
+  polyblend::Polygon_2d outline;
+  for (std::size_t v = 0; v < count; ++v) {
+    const double x = std::ldexp(bytes.next_signed(), exponent);
+    outline.push_back({x, std::ldexp(bytes.next_signed(), exponent)});
+  }
+  return outline;
+}
 
 // A property that must hold for every input does not: not a refusal, so it
 // escapes every target (and fails the regression test that replays it).

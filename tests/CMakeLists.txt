@@ -79,6 +79,8 @@ endif()
 
 # polyblend view: the server's API in-process, then the page in a real browser.
 polyblend_test(test_view_server cli/test_view_server.cpp)
+# The server's tests talk to it through an independent HTTP client.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(test_view_server PRIVATE polyblend_cli_support PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
 # Playwright (tests/browser, `npm ci`) drives Debian's Chromium against
@@ -107,5 +109,7 @@ target_compile_definitions(property_run PRIVATE POLYBLEND_TEST_DATA_DIR="${POLYB
 file(GLOB fuzz_target_sources ${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
 polyblend_test(test_fuzz_regressions reliability/test_fuzz_regressions.cpp ${fuzz_target_sources})
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_link_libraries(test_fuzz_regressions PRIVATE polyblend_cli_support)
 target_compile_definitions(test_fuzz_regressions PRIVATE POLYBLEND_FUZZ_REPLAY
-  POLYBLEND_FUZZ_SPEC_DIR="${PROJECT_SOURCE_DIR}/examples/specs")
+  POLYBLEND_FUZZ_SPEC_DIR="${PROJECT_SOURCE_DIR}/examples/specs"
+  POLYBLEND_FUZZ_SEED_DIR="${PROJECT_SOURCE_DIR}/fuzz/seeds")

@@ -6,14 +6,20 @@
 #include <polyblend/io/poly.h>
 #include <polyblend/pictures/svg.h>
 
-#include <httplib.h>
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace polyblend::cli {
 
@@ -250,14 +256,47 @@ const Web_asset* find_asset(const std::string& path) {
   return nullptr;
 }
 
-// The API's answers are not compressed: brotli takes some 100 ms on a polygon
-// of 2,000 vertices, where the blend takes one. The library compresses exactly
-// "application/json", so the charset parameter keeps them out.
+// The API's answers are not compressed.
 constexpr const char* json_type = "application/json; charset=utf-8";
 
-void send_error(httplib::Response& res, int status, const std::string& message) {
-  res.status = status;
-  res.set_content(json{{"error", message}}.dump(), json_type);
+namespace beast = boost::beast;
+namespace http = boost::beast::http;
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+using Request = http::request<http::string_body>;
+using Response = http::response<http::string_body>;
+
+// What a client may send and how long it may take: every bound holds for
+// every body encoding, chunked included, and the timers run per request
+// and per idle wait, not per byte, so a client that trickles is cut off.
+constexpr auto request_timeout = std::chrono::seconds(5);
+constexpr auto idle_timeout = std::chrono::seconds(5);  // between the requests of a kept-alive connection
+constexpr unsigned requests_per_connection = 100;
+constexpr std::size_t connection_limit = 64;  // beyond, a new connection is closed at once
+constexpr unsigned io_threads = 4;
+
+Response answer_with(unsigned status, std::string body, const char* type, unsigned version) {
+  Response res{static_cast<http::status>(status), version};
+  res.set(http::field::content_type, type);
+  res.set(http::field::cache_control, "no-store");
+  res.set("X-Content-Type-Options", "nosniff");
+  res.set("Content-Security-Policy",
+          "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; connect-src 'self'; "
+          "frame-ancestors 'none'");
+  res.body() = std::move(body);
+  res.prepare_payload();
+  return res;
+}
+
+Response error_answer(unsigned status, const std::string& message, unsigned version = 11) {
+  return answer_with(status, json{{"error", message}}.dump(), json_type, version);
+}
+
+// The status for a request the parser refused.
+unsigned refusal_status(const beast::error_code& ec) {
+  if (ec == http::error::body_limit) return 413;
+  if (ec == http::error::header_limit) return 431;
+  return 400;
 }
 
 }  // namespace
@@ -266,102 +305,243 @@ bool is_loopback_address(const std::string& address) {
   return address.rfind("127.", 0) == 0 || address == "::1" || address.rfind("::ffff:127.", 0) == 0;
 }
 
-struct View_server::Impl {
-  Spec_morph& session;
-  std::mutex mutex;  // one request at a time on the session
-  httplib::Server server;
-  int port = 0;  // set once bound, before serving
+namespace {
 
-  explicit Impl(Spec_morph& s) : session(s) {}
+// The answers of the server, without the sockets: requests of one
+// connection, or of the testing hook, go through `answer`.
+class View_answers {
+ public:
+  View_answers(Spec_morph& session, int port) : session_(session), port_(port) {}
 
-  // Runs `respond` on the session under the lock; refused settings are 400.
-  template <class F>
-  void api(httplib::Response& res, F&& respond) {
-    try {
-      const std::lock_guard<std::mutex> lock(mutex);
-      respond();
-    } catch (const Bad_request& e) {
-      send_error(res, 400, e.what());
-    } catch (const Invalid_input& e) {
-      send_error(res, 400, e.what());
-    } catch (const std::exception& e) {
-      send_error(res, 500, e.what());
-    }
+  void set_port(int port) { port_ = port; }
+
+  // A parser with the limits above, for one request.
+  static std::unique_ptr<http::request_parser<http::string_body>> make_parser() {
+    auto parser = std::make_unique<http::request_parser<http::string_body>>();
+    parser->header_limit(view_header_limit);
+    parser->body_limit(view_request_limit);
+    return parser;
   }
 
+  // The answer to one parsed request from `peer`.
+  Response answer(const Request& req, const std::string& peer) {
+    const unsigned v = req.version();
+    Response res = [&] {
+      if (!is_loopback_address(peer) || !own_host(req))
+        return error_answer(
+            403, "only requests from this machine for 127.0.0.1:" + std::to_string(port_) + " are served", v);
+      const std::string target(req.target());
+      if (req.method() == http::verb::get) return get(target, v);
+      if (req.method() == http::verb::post) return post(target, req.body(), v);
+      Response refused = error_answer(405, "only GET and POST are served", v);
+      refused.set(http::field::allow, "GET, POST");
+      return refused;
+    }();
+    res.keep_alive(req.keep_alive());
+    return res;
+  }
+
+ private:
   // A page on another site could reach a loopback server through the
   // browser, by a DNS name that resolves to 127.0.0.1: only our own host
   // names are served.
-  bool own_host(const httplib::Request& req) const {
-    const std::string host = req.get_header_value("Host"), suffix = ":" + std::to_string(port);
+  bool own_host(const Request& req) const {
+    const std::string host(req[http::field::host]), suffix = ":" + std::to_string(port_);
     return host == "127.0.0.1" + suffix || host == "localhost" + suffix || host == "[::1]" + suffix;
   }
 
-  // Before binding: the socket options apply to the listening socket.
-  void route() {
-    server.set_payload_max_length(view_request_limit);
-    // The headers and the body go out in separate writes: without this, the
-    // body waits for the client's delayed acknowledgement (some 40 ms).
-    server.set_tcp_nodelay(true);
-    server.set_default_headers({{"Cache-Control", "no-store"},
-                                {"X-Content-Type-Options", "nosniff"},
-                                {"Content-Security-Policy",
-                                 "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
-                                 "connect-src 'self'; frame-ancestors 'none'"}});
-    server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-      if (is_loopback_address(req.remote_addr) && own_host(req)) return httplib::Server::HandlerResponse::Unhandled;
-      send_error(res, 403, "only requests from this machine for 127.0.0.1:" + std::to_string(port) + " are served");
-      return httplib::Server::HandlerResponse::Handled;
-    });
-    server.Get("/api/info", [this](const httplib::Request&, httplib::Response& res) {
-      api(res, [&] { res.set_content(info_json(session).dump(), json_type); });
-    });
-    server.Post("/api/blend", [this](const httplib::Request& req, httplib::Response& res) {
-      api(res, [&] { res.set_content(blend_text(session, parse_frame_request(req.body, session)), json_type); });
-    });
-    server.Post("/api/spec", [this](const httplib::Request& req, httplib::Response& res) {
-      api(res, [&] {
+  // Runs `respond` on the session under the lock; refused settings are 400.
+  template <class F>
+  Response api(unsigned version, F&& respond) {
+    try {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      return respond();
+    } catch (const Bad_request& e) {
+      return error_answer(400, e.what(), version);
+    } catch (const Invalid_input& e) {
+      return error_answer(400, e.what(), version);
+    } catch (const std::exception& e) {
+      return error_answer(500, e.what(), version);
+    }
+  }
+
+  static Response download(std::string body, const char* type, const char* file, unsigned version) {
+    Response res = answer_with(200, std::move(body), type, version);
+    res.set(http::field::content_disposition, std::string("attachment; filename=\"") + file + "\"");
+    return res;
+  }
+
+  Response post(const std::string& target, const std::string& body, unsigned v) {
+    if (target == "/api/blend")
+      return api(
+          v, [&] { return answer_with(200, blend_text(session_, parse_frame_request(body, session_)), json_type, v); });
+    if (target == "/api/spec")
+      return api(v, [&] {
         std::ostringstream out;
-        write_blend_spec(out, parse_frame_request(req.body, session).frame);
-        res.set_header("Content-Disposition", "attachment; filename=\"polyblend-frame.json\"");
-        res.set_content(out.str(), json_type);
+        write_blend_spec(out, parse_frame_request(body, session_).frame);
+        return download(out.str(), json_type, "polyblend-frame.json", v);
       });
-    });
-    server.Post("/api/poly", [this](const httplib::Request& req, httplib::Response& res) {
-      api(res, [&] {
-        const Frame_request r = parse_frame_request(req.body, session);
+    if (target == "/api/poly")
+      return api(v, [&] {
+        const Frame_request r = parse_frame_request(body, session_);
         Polygon_2d linear;
         std::ostringstream out;
-        write_poly(out, main_polygon(session, r, linear));
-        res.set_header("Content-Disposition", "attachment; filename=\"polyblend-blend.poly\"");
-        res.set_content(out.str(), "text/plain");
+        write_poly(out, main_polygon(session_, r, linear));
+        return download(out.str(), "text/plain", "polyblend-blend.poly", v);
       });
+    return error_answer(404, "no such page: " + target, v);
+  }
+
+  // The page's own files, looked up by exact path: nothing else exists.
+  Response get(const std::string& target, unsigned v) {
+    if (target == "/api/info")
+      return api(v, [&] { return answer_with(200, info_json(session_).dump(), json_type, v); });
+    const Web_asset* asset = find_asset(target);
+    if (!asset) return error_answer(404, "no such page: " + target, v);
+    return answer_with(200, std::string(reinterpret_cast<const char*>(asset->data), asset->size),
+                       content_type(asset->path).c_str(), v);
+  }
+
+  Spec_morph& session_;
+  std::mutex mutex_;  // one request at a time on the session
+  int port_;
+};
+
+// One connection: requests read and answered in turn, each within its time.
+class Connection : public std::enable_shared_from_this<Connection> {
+ public:
+  Connection(tcp::socket socket, View_answers& answers, std::atomic<std::size_t>& open)
+      : stream_(std::move(socket)), answers_(answers), open_(open) {
+    beast::error_code ec;
+    peer_ = stream_.socket().remote_endpoint(ec).address().to_string();
+    // The headers and the body go out in separate writes: without this, the
+    // body waits for the client's delayed acknowledgement (some 40 ms).
+    stream_.socket().set_option(tcp::no_delay(true), ec);
+  }
+  ~Connection() { --open_; }
+
+  void read() {
+    parser_ = View_answers::make_parser();
+    stream_.expires_after(served_ == 0 ? request_timeout : idle_timeout + request_timeout);
+    http::async_read(stream_, buffer_, *parser_,
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
+  }
+
+ private:
+  void on_read(beast::error_code ec) {
+    if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == asio::error::operation_aborted ||
+        ec == asio::error::connection_reset || ec == asio::error::eof)
+      return close();
+    if (ec)
+      return write(error_answer(refusal_status(ec), "the request is malformed or too large: " + ec.message()), true);
+    Response res = answers_.answer(parser_->release(), peer_);
+    const bool last = !res.keep_alive() || ++served_ >= requests_per_connection;
+    if (last) res.keep_alive(false);
+    write(std::move(res), last);
+  }
+
+  void write(Response res, bool last) {
+    auto kept = std::make_shared<Response>(std::move(res));
+    stream_.expires_after(request_timeout);
+    http::async_write(stream_, *kept, [self = shared_from_this(), kept, last](beast::error_code ec, std::size_t) {
+      if (ec || last) return self->close();
+      self->read();
     });
-    // The page's own files, looked up by exact path: nothing else exists.
-    server.Get(".*", [](const httplib::Request& req, httplib::Response& res) {
-      const Web_asset* asset = find_asset(req.path);
-      if (!asset) return send_error(res, 404, "no such page: " + req.path);
-      res.set_content(reinterpret_cast<const char*>(asset->data), asset->size, content_type(asset->path).c_str());
+  }
+
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+  }
+
+  beast::tcp_stream stream_;
+  View_answers& answers_;
+  std::atomic<std::size_t>& open_;
+  beast::flat_buffer buffer_;
+  std::unique_ptr<http::request_parser<http::string_body>> parser_;
+  std::string peer_;
+  unsigned served_ = 0;
+};
+
+}  // namespace
+
+struct View_server::Impl {
+  View_answers answers;
+  std::atomic<std::size_t> connections{0};  // outlives the connections, which io_context destroys
+  asio::io_context io{static_cast<int>(io_threads)};
+  tcp::acceptor acceptor{io};
+
+  explicit Impl(Spec_morph& session) : answers(session, 0) {}
+
+  void accept() {
+    acceptor.async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
+      if (ec == asio::error::operation_aborted) return;
+      if (!ec && ++connections > connection_limit) {
+        --connections;
+        socket.close(ec);
+      } else if (!ec) {
+        std::make_shared<Connection>(std::move(socket), answers, connections)->read();
+      }
+      accept();
     });
   }
 };
 
+std::string answer_request_bytes(Spec_morph& session, int port, const std::string& bytes, const std::string& peer) {
+  View_answers answers(session, port);
+  std::string out;
+  beast::flat_buffer buffer;
+  buffer.commit(asio::buffer_copy(buffer.prepare(bytes.size()), asio::buffer(bytes)));
+  // Each complete request in the bytes, as a connection reads them in turn;
+  // an incomplete one at the end is left waiting, as on a connection.
+  for (unsigned served = 0; served < requests_per_connection && buffer.size() > 0; ++served) {
+    auto parser = View_answers::make_parser();
+    parser->eager(true);
+    beast::error_code ec;
+    while (!ec && !parser->is_done() && buffer.size() > 0) {
+      const std::size_t used = parser->put(buffer.data(), ec);
+      buffer.consume(used);
+      if (ec == http::error::need_more && used > 0) ec = {};
+    }
+    if (ec == http::error::need_more || (!ec && !parser->is_done())) break;
+    Response res = ec ? error_answer(refusal_status(ec), "the request is malformed or too large: " + ec.message())
+                      : answers.answer(parser->release(), peer);
+    std::ostringstream text;
+    text << res;
+    out += text.str();
+    if (ec || !res.keep_alive()) break;
+  }
+  return out;
+}
+
 View_server::View_server(Spec_morph& session, int port) : impl_(std::make_unique<Impl>(session)) {
-  impl_->route();
-  if (port == 0)
-    port_ = impl_->server.bind_to_any_port("127.0.0.1");
-  else if (impl_->server.bind_to_port("127.0.0.1", port))
-    port_ = port;
-  if (port_ <= 0) throw std::runtime_error("cannot listen on 127.0.0.1:" + std::to_string(port));
-  impl_->port = port_;
+  beast::error_code ec;
+  const tcp::endpoint at(asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port));
+  impl_->acceptor.open(at.protocol(), ec);
+  if (!ec) impl_->acceptor.set_option(asio::socket_base::reuse_address(true), ec);
+  if (!ec) impl_->acceptor.bind(at, ec);
+  if (!ec) impl_->acceptor.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec || port < 0 || port > 65535)
+    throw std::runtime_error("cannot listen on 127.0.0.1:" + std::to_string(port) + (ec ? ": " + ec.message() : ""));
+  port_ = impl_->acceptor.local_endpoint().port();
+  impl_->answers.set_port(port_);
 }
 
 View_server::~View_server() = default;
 
 std::string View_server::url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/"; }
 
-void View_server::run() { impl_->server.listen_after_bind(); }
+// The calling thread and three more serve: a blend in progress holds one
+// of them, and idle or trickling connections hold none (every read is
+// asynchronous).
+void View_server::run() {
+  impl_->accept();
+  std::vector<std::thread> others;
+  for (unsigned i = 1; i < io_threads; ++i) others.emplace_back([this] { impl_->io.run(); });
+  impl_->io.run();
+  for (std::thread& t : others) t.join();
+}
 
-void View_server::stop() { impl_->server.stop(); }
+void View_server::stop() { impl_->io.stop(); }
 
 }  // namespace polyblend::cli

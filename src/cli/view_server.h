@@ -18,12 +18,25 @@ constexpr std::size_t view_request_limit = 64 * 1024;
 /// IPv4-mapped IPv6).
 bool is_loopback_address(const std::string& address);
 
+/// The most bytes of the request line and headers of one request; more get 431.
+constexpr std::size_t view_header_limit = 16 * 1024;
+
 /// Serves the page and the API on 127.0.0.1, blending `session` natively on
 /// every request. Requests are served one at a time on the session (a
 /// Blender has one set of buffers); the server refuses peers that are not
 /// loopback and requests for another host (403), malformed or out-of-range
-/// settings (400 with a message) and bodies over `view_request_limit` (413),
-/// and serves only the page's own files.
+/// settings (400 with a message), bodies over `view_request_limit` in any
+/// encoding (413), headers over `view_header_limit` (431), and requests
+/// that take more than 5 s to arrive (the connection is closed; so is a
+/// kept-alive one idle for 5 s), and serves only the page's own files.
+/// Reads are asynchronous: idle and slow connections hold no thread.
+/// Testing hook: the answers, as bytes on the wire, that the server gives a
+/// connection from `peer` on which `bytes` arrive, for a server on `port`:
+/// every complete request in turn, with the same parser, limits and
+/// handlers as on a socket, and nothing for an incomplete one at the end.
+std::string answer_request_bytes(Spec_morph& session, int port, const std::string& bytes,
+                                 const std::string& peer = "127.0.0.1");
+
 class View_server {
  public:
   /// Binds 127.0.0.1:`port`, or a free port for 0. Throws

@@ -491,14 +491,18 @@ Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options, 
   return polygon;
 }
 
-Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options) {
-  std::ifstream in = internal::open_for_reading(path);
-  const std::string text = internal::read_text(in, path);
+Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_path_options& options) {
+  const std::string text = internal::read_text(in, source);
   const auto data = find_path_data(text);
-  if (!data) throw File_error(path + ": no <path> element with a d attribute");
+  if (!data) throw File_error(source + ": no <path> element with a d attribute");
   const auto line = 1 + std::count(text.begin(), text.begin() + data->first, '\n');
   return read_svg_path(text.substr(data->first, data->second - data->first), options,
-                       path + ":" + std::to_string(line));
+                       source + ":" + std::to_string(line));
+}
+
+Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options) {
+  std::ifstream in = internal::open_for_reading(path);
+  return read_svg_document(in, path, options);
 }
 
 }  // namespace polyblend

@@ -14,8 +14,21 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <memory>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -35,6 +48,7 @@ class Running_server {
     thread_.join();
   }
   httplib::Client client() const { return httplib::Client("127.0.0.1", server_.port()); }
+  int port() const { return server_.port(); }
 
  private:
   View_server server_;
@@ -269,6 +283,152 @@ TEST(View_server, MorphFrameIsTheSpecsFrame) {
   const json answer = post(server, "/api/blend", {{"t", 0.35}});
   Spec_morph reference(specs + "dog-to-duck-via-turkey.json");
   expect_same_polygon(points_of(answer["points"]), reference.frame(0.35));
+}
+
+// ---- Under abuse (loopback only) ----------------------------------------------
+
+// A raw connection to the server: bytes out, bytes in, no HTTP library.
+class Raw_connection {
+ public:
+  explicit Raw_connection(int port) : fd_(socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in at{};
+    at.sin_family = AF_INET;
+    at.sin_port = htons(static_cast<std::uint16_t>(port));
+    at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = connect(fd_, reinterpret_cast<const sockaddr*>(&at), sizeof at) == 0;
+  }
+  ~Raw_connection() { close(fd_); }
+  bool connected() const { return connected_; }
+  // False once the server has stopped reading.
+  bool send_all(const std::string& bytes) {
+    for (std::size_t sent = 0; sent < bytes.size();) {
+      const ssize_t n = ::send(fd_, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+      if (n <= 0) return false;
+      sent += static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+  // What arrives until the server closes, or `limit` passes without a byte.
+  std::string receive_until_closed(std::chrono::milliseconds limit = std::chrono::milliseconds(10000)) {
+    std::string in;
+    pollfd p{fd_, POLLIN, 0};
+    char buffer[4096];
+    while (poll(&p, 1, static_cast<int>(limit.count())) > 0) {
+      const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
+      if (n <= 0) break;
+      in.append(buffer, static_cast<std::size_t>(n));
+    }
+    return in;
+  }
+  // The first answer's status line, or empty.
+  std::string receive_status_line() {
+    std::string in;
+    char c;
+    while (in.find("\r\n") == std::string::npos && recv(fd_, &c, 1, 0) == 1) in += c;
+    return in.substr(0, in.find("\r\n"));
+  }
+
+ private:
+  int fd_;
+  bool connected_ = false;
+};
+
+std::string request_head(const std::string& method, const std::string& path, int port) {
+  return method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n";
+}
+
+// A chunked body is bounded like any other: a 200 MiB chunked body was accepted.
+TEST_F(View_server_set, ChunkedBodiesAreBoundedToo) {
+  Raw_connection c(server.port());
+  ASSERT_TRUE(c.connected());
+  std::string chunk = std::string(4096, ' ');
+  std::ostringstream head;
+  head << std::hex << chunk.size() << "\r\n";
+  std::string body = "{\"t\": 0";
+  c.send_all(request_head("POST", "/api/blend", server.port()) +
+             "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n" + "7\r\n" + body + "\r\n");
+  for (int k = 0; k < 64 && c.send_all(head.str() + chunk + "\r\n"); ++k) {
+  }
+  EXPECT_EQ(c.receive_status_line(), "HTTP/1.1 413 Payload Too Large");
+  EXPECT_EQ(post(server, "/api/blend", json::object())["points"].size(), 200u);  // and it still serves
+}
+
+// Headers are bounded in size, and so in number: a 315 MB header flood was accepted.
+TEST_F(View_server_set, HeaderFloodsAreRefused) {
+  for (const std::string& flood : {std::string(polyblend::cli::view_header_limit, 'x'), std::string()}) {
+    Raw_connection c(server.port());
+    ASSERT_TRUE(c.connected());
+    std::string request = request_head("GET", "/api/info", server.port());
+    if (flood.empty())
+      for (int k = 0; k < 10000; ++k) request += "X-" + std::to_string(k) + ": 1\r\n";
+    else
+      request += "X-Long: " + flood + "\r\n";
+    c.send_all(request + "\r\n");
+    EXPECT_EQ(c.receive_status_line(), "HTTP/1.1 431 Request Header Fields Too Large");
+  }
+  EXPECT_EQ(post(server, "/api/blend", json::object())["points"].size(), 200u);
+}
+
+// Eight connections that trickle a request a byte at a time and eight idle
+// kept-alive ones hold no thread of the server: a normal client is served
+// as fast as without them, and the trickling ones are cut off after 5 s.
+TEST_F(View_server_set, SlowAndIdleConnectionsDoNotDelayOthers) {
+  std::vector<std::unique_ptr<Raw_connection>> idle;
+  for (int k = 0; k < 8; ++k) {
+    idle.push_back(std::make_unique<Raw_connection>(server.port()));
+    idle.back()->send_all(request_head("GET", "/api/info", server.port()) + "\r\n");
+    EXPECT_EQ(idle.back()->receive_status_line(), "HTTP/1.1 200 OK");
+  }
+  std::atomic<bool> done{false};
+  std::vector<std::thread> slow;
+  std::vector<double> cut_after(8, 0.0);
+  for (int k = 0; k < 8; ++k)
+    slow.emplace_back([&, k] {
+      Raw_connection c(server.port());
+      const auto start = std::chrono::steady_clock::now();
+      c.send_all(request_head("GET", "/api/info", server.port()));
+      while (!done && c.send_all("X")) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      cut_after[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::vector<double> latency;
+  for (int k = 0; k < 200; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto res = server.client().Get("/api/info");
+    latency.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 200);
+  }
+  std::sort(latency.begin(), latency.end());
+  const double p99 = latency[latency.size() * 99 / 100];
+  std::printf("[ info     ] with 8 trickling and 8 idle connections: p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
+              latency[latency.size() / 2], p99, latency.back());
+  EXPECT_LT(p99, 100.0);
+  for (std::thread& t : slow) t.join();  // each ends when the server cuts it off
+  done = true;
+  for (double seconds : cut_after) {
+    EXPECT_GE(seconds, 4.5);
+    EXPECT_LT(seconds, 8.0);
+  }
+}
+
+// The testing hook answers raw bytes as a connection would: pipelined
+// requests in turn, the limits, nothing for an incomplete request.
+TEST_F(View_server_set, RawBytesGetTheAnswersOfAConnection) {
+  const std::string get = request_head("GET", "/api/info", 8000) + "\r\n";
+  const std::string two = polyblend::cli::answer_request_bytes(session, 8000, get + get);
+  EXPECT_EQ(two.rfind("HTTP/1.1 200 OK\r\n", 0), 0u) << two;
+  EXPECT_NE(two.find("HTTP/1.1 200 OK\r\n", 10), std::string::npos) << two;
+  EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, get.substr(0, 20)), "");
+  EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, "nonsense\r\n\r\n").rfind("HTTP/1.1 400", 0), 0u);
+  EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, get, "10.0.0.1").rfind("HTTP/1.1 403", 0), 0u);
+  EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8001, get).rfind("HTTP/1.1 403", 0), 0u);
+  const std::string chunked = request_head("POST", "/api/blend", 8000) + "Transfer-Encoding: chunked\r\n\r\n" +
+                              "10000\r\n" + std::string(0x10000, ' ') + "\r\n1\r\n \r\n0\r\n\r\n";
+  EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, chunked).rfind("HTTP/1.1 413", 0), 0u);
+  EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, request_head("PUT", "/", 8000) + "\r\n")
+                .rfind("HTTP/1.1 405", 0),
+            0u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
+#include <istream>
 #include <optional>
 #include <string>
 
@@ -57,6 +58,10 @@ Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options =
 /// name the file and the line where the path data starts:
 /// "drawing.svg:12: character 7 of the path data: reason".
 Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options = {});
+
+/// read_svg_file on an SVG document read from `in`; error messages name
+/// `source` as read_svg_file names the file.
+Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_path_options& options = {});
 
 }  // namespace polyblend
 
