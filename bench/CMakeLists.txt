@@ -9,3 +9,7 @@ target_link_libraries(dmax_resampling PRIVATE polyblend::polyblend)
 # A measurement: time and peak memory of a 100,000-vertex construction (doc/reliability.md).
 add_executable(construction_memory construction_memory.cpp)
 target_link_libraries(construction_memory PRIVATE polyblend::polyblend)
+
+# A measurement: peak memory of reading a hierarchy file (doc/reliability.md).
+add_executable(hierarchy_json_memory hierarchy_json_memory.cpp)
+target_link_libraries(hierarchy_json_memory PRIVATE polyblend::numeric)

@@ -10,9 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -150,26 +153,74 @@ class Reader : public internal::Json_reader {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 };
 
-std::vector<Hierarchy_event> read_events(const Reader& r, const Json& root, std::size_t vertex_count) {
-  const Json& events = r.array(r.field(root, "", "events"), "events");
+// Indices as the file gives them, checked against their range once the
+// whole file is read (the points, which give the range, may come after
+// them); the path of a refusal is made again from the element's position.
+unsigned long long raw_index(const Reader& r, const Json& value, const std::string& path, const char* what) {
+  // JSON integers from 0 up are unsigned; a negative one is signed.
+  if (!value.is_number_unsigned()) r.fail(path, std::string("expected a non-negative integer (") + what + ")");
+  return value.get<unsigned long long>();
+}
+
+std::size_t in_range(const Reader& r, unsigned long long value, const std::string& path, std::size_t limit,
+                     const char* what) {
+  if (value >= limit)
+    r.fail(path, std::string(what) + " " + std::to_string(value) + " is out of range (at most " +
+                     std::to_string(limit - 1) + ")");
+  return static_cast<std::size_t>(value);
+}
+
+struct Raw_event {
+  unsigned long long vertex = 0, after = 0, before = 0;
+  int level = 0;  // 0 for an insertion
+};
+
+Raw_event read_event(const Reader& r, const Json& e, const std::string& path) {
+  const Json& op = r.field(e, path, "op");
+  Raw_event out;
+  out.vertex = raw_index(r, r.field(e, path, "vertex"), path + ".vertex", "vertex");
+  if (op == "insert") {
+    out.after = raw_index(r, r.field(e, path, "after"), path + ".after", "vertex");
+    out.before = raw_index(r, r.field(e, path, "before"), path + ".before", "vertex");
+  } else if (op == "remove") {
+    out.level = r.level(r.field(e, path, "level"), path + ".level");
+  } else {
+    r.fail(path + ".op", "expected \"insert\" or \"remove\"");
+  }
+  return out;
+}
+
+struct Raw_triangle {
+  unsigned long long detail = 0, base[2] = {0, 0};
+  int level = 0;
+  std::optional<unsigned long long> parent;
+};
+
+Raw_triangle read_triangle(const Reader& r, const Json& t, const std::string& path) {
+  Raw_triangle out;
+  out.detail = raw_index(r, r.field(t, path, "detail"), path + ".detail", "vertex");
+  const Json& base = r.array(r.field(t, path, "base"), path + ".base", 2);
+  for (int k = 0; k < 2; ++k) out.base[k] = raw_index(r, base[k], Reader::at(path + ".base", k), "vertex");
+  out.level = r.level(r.field(t, path, "level"), path + ".level");
+  const Json& parent = r.field(t, path, "parent");
+  if (!parent.is_null()) out.parent = raw_index(r, parent, path + ".parent", "triangle index");
+  return out;
+}
+
+std::vector<Hierarchy_event> checked_events(const Reader& r, const std::vector<Raw_event>& raw,
+                                            std::size_t vertex_count) {
   std::vector<Hierarchy_event> out;
-  for (std::size_t i = 0; i < events.size(); ++i) {
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const Raw_event& e = raw[i];
     const std::string path = Reader::at("events", i);
-    const Json& e = events[i];
-    const Json& op = r.field(e, path, "op");
-    const auto vertex =
-        static_cast<Vertex_id>(r.index(r.field(e, path, "vertex"), path + ".vertex", vertex_count, "vertex"));
-    if (op == "insert") {
-      const auto after =
-          static_cast<Vertex_id>(r.index(r.field(e, path, "after"), path + ".after", vertex_count, "vertex"));
-      const auto before =
-          static_cast<Vertex_id>(r.index(r.field(e, path, "before"), path + ".before", vertex_count, "vertex"));
-      out.push_back(Hierarchy_event::insertion(vertex, after, before, 0));
-    } else if (op == "remove") {
-      out.push_back(Hierarchy_event::removal(vertex, r.level(r.field(e, path, "level"), path + ".level")));
-    } else {
-      r.fail(path + ".op", "expected \"insert\" or \"remove\"");
-    }
+    const auto vertex = [&](unsigned long long v, const char* field) {
+      return static_cast<Vertex_id>(in_range(r, v, path + "." + field, vertex_count, "vertex"));
+    };
+    const Vertex_id v = vertex(e.vertex, "vertex");
+    if (e.level == 0)
+      out.push_back(Hierarchy_event::insertion(v, vertex(e.after, "after"), vertex(e.before, "before"), 0));
+    else
+      out.push_back(Hierarchy_event::removal(v, e.level));
   }
   // An insertion belongs to the level of the removal that follows it.
   int next_level = 0;
@@ -182,24 +233,99 @@ std::vector<Hierarchy_event> read_events(const Reader& r, const Json& root, std:
   return out;
 }
 
-std::vector<Hierarchy_triangle> read_triangles(const Reader& r, const Json& root, std::size_t vertex_count) {
-  const Json& triangles = r.array(r.field(root, "", "triangles"), "triangles");
+std::vector<Hierarchy_triangle> checked_triangles(const Reader& r, const std::vector<Raw_triangle>& raw,
+                                                  std::size_t vertex_count) {
   std::vector<Hierarchy_triangle> out;
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const Raw_triangle& t = raw[i];
     const std::string path = Reader::at("triangles", i);
-    const Json& t = triangles[i];
     Hierarchy_triangle tri;
-    tri.detail = static_cast<Vertex_id>(r.index(r.field(t, path, "detail"), path + ".detail", vertex_count, "vertex"));
-    const Json& base = r.array(r.field(t, path, "base"), path + ".base", 2);
+    tri.detail = static_cast<Vertex_id>(in_range(r, t.detail, path + ".detail", vertex_count, "vertex"));
     for (int k = 0; k < 2; ++k)
-      tri.base[k] = static_cast<Vertex_id>(r.index(base[k], Reader::at(path + ".base", k), vertex_count, "vertex"));
-    tri.level = r.level(r.field(t, path, "level"), path + ".level");
-    const Json& parent = r.field(t, path, "parent");
-    if (!parent.is_null()) tri.parent = r.index(parent, path + ".parent", triangles.size(), "triangle index");
+      tri.base[k] =
+          static_cast<Vertex_id>(in_range(r, t.base[k], Reader::at(path + ".base", k), vertex_count, "vertex"));
+    tri.level = t.level;
+    if (t.parent) tri.parent = in_range(r, *t.parent, path + ".parent", raw.size(), "triangle index");
     out.push_back(tri);
   }
   return out;
 }
+
+// The large arrays of a hierarchy file, read one element at a time as the
+// parser completes it: a parsed JSON tree takes some twenty times its text,
+// and the elements of "points", "events" and "triangles" are most of a
+// file. Each element is converted and dropped from the tree; what is left
+// of the tree is the small top-level object.
+class Streamed_arrays {
+ public:
+  explicit Streamed_arrays(const Reader& r) : r_(r) {}
+
+  // nlohmann-json's parser callback; false drops the value just parsed.
+  bool operator()(int depth, nlohmann::ordered_json::parse_event_t event, Json& parsed) {
+    using Event = nlohmann::ordered_json::parse_event_t;
+    switch (event) {
+      case Event::key:
+        if (depth == 1)
+          section_ = parsed == "points"      ? points
+                     : parsed == "events"    ? events
+                     : parsed == "triangles" ? triangles
+                                             : other;
+        return true;
+      case Event::object_start:
+      case Event::array_start:
+        if (depth == 2 && section_ == points) vertex_ = 0;  // a shape's array opens
+        return true;
+      case Event::array_end:
+      case Event::object_end:
+      case Event::value:
+        return element(depth, event, parsed);
+    }
+    return true;
+  }
+
+  std::vector<std::vector<std::array<Exact_coordinate, 2>>> shapes;
+  std::vector<std::size_t> shape_sizes;  // elements of each shape's array, as given
+  std::vector<Raw_event> raw_events;
+  std::vector<Raw_triangle> raw_triangles;
+
+ private:
+  enum Section { other, points, events, triangles };
+
+  // `depth` is that of the value: 1 for a top-level field, 2 for an element
+  // of its array, 3 for an element of a shape's array.
+  bool element(int depth, nlohmann::ordered_json::parse_event_t event, Json& parsed) {
+    using Event = nlohmann::ordered_json::parse_event_t;
+    const bool ends = event != Event::value;  // an array or object closed, at the depth of its value
+    if (section_ == points && depth == 3) {
+      const std::string path = Reader::at(Reader::at("points", shapes.size()), vertex_);
+      const Json& xy = r_.array(parsed, path, 2);
+      current_.push_back({r_.coordinate(xy[0], path + "[0]"), r_.coordinate(xy[1], path + "[1]")});
+      ++vertex_;
+      return false;
+    }
+    if (section_ == points && depth == 2) {  // a shape's array closed, or a value where one belongs
+      if (!ends) r_.array(parsed, Reader::at("points", shapes.size()));
+      shapes.push_back(std::move(current_));
+      shape_sizes.push_back(vertex_);
+      current_.clear();
+      return false;
+    }
+    if (section_ == events && depth == 2) {
+      raw_events.push_back(read_event(r_, parsed, Reader::at("events", raw_events.size())));
+      return false;
+    }
+    if (section_ == triangles && depth == 2) {
+      raw_triangles.push_back(read_triangle(r_, parsed, Reader::at("triangles", raw_triangles.size())));
+      return false;
+    }
+    return true;
+  }
+
+  const Reader& r_;
+  Section section_ = other;
+  std::size_t vertex_ = 0;
+  std::vector<std::array<Exact_coordinate, 2>> current_;
+};
 
 }  // namespace
 
@@ -235,36 +361,34 @@ void write_hierarchy_json(const std::string& path, const Hierarchy_document& doc
 
 Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& source) {
   const Reader r(source);
-  const Json root = internal::parse_json(in, source, source);
+  Streamed_arrays streamed(r);
+  const Json root = internal::parse_json(in, source, source, std::ref(streamed));
   if (!root.is_object()) r.fail("", "expected a JSON object");
   if (r.field(root, "", "format") != "polyblend.hierarchy") r.fail("format", "expected \"polyblend.hierarchy\"");
   if (r.field(root, "", "version") != 1) r.fail("version", "unsupported version (this reader knows version 1)");
-  const Json& points = r.array(r.field(root, "", "points"), "points");
+  r.array(r.field(root, "", "points"), "points");
+  std::vector<std::vector<std::array<Exact_coordinate, 2>>>& points = streamed.shapes;
   const std::size_t shape_count =
       r.index(r.field(root, "", "shape_count"), "shape_count", points.size() + 1, "shape count");
   if (shape_count == 0 || shape_count != points.size())
     r.fail("shape_count",
            "is " + std::to_string(shape_count) + " but \"points\" has " + std::to_string(points.size()) + " shapes");
-  const std::size_t vertex_count = points.empty() || !points[0].is_array() ? 0 : points[0].size();
+  const std::size_t vertex_count = streamed.shape_sizes[0];
   const std::size_t n =
       r.index(r.field(root, "", "input_vertex_count"), "input_vertex_count", vertex_count + 1, "input vertex count");
   if (r.index(r.field(root, "", "vertex_count"), "vertex_count", vertex_count + 1, "vertex count") != vertex_count)
     r.fail("vertex_count", "does not match the " + std::to_string(vertex_count) + " points of shape 0");
   if (n < 3) r.fail("input_vertex_count", "a polygon needs at least 3 vertices");
-
+  for (std::size_t s = 0; s < points.size(); ++s)
+    if (streamed.shape_sizes[s] != vertex_count)
+      r.fail(Reader::at("points", s), "expected " + std::to_string(vertex_count) + " elements, found " +
+                                          std::to_string(streamed.shape_sizes[s]));
+  r.array(r.field(root, "", "events"), "events");
+  r.array(r.field(root, "", "triangles"), "triangles");
   Hierarchy_document doc;
-  for (std::size_t s = 0; s < points.size(); ++s) {
-    const std::string path = Reader::at("points", s);
-    const Json& shape = r.array(points[s], path, vertex_count);
-    doc.points.emplace_back();
-    for (std::size_t v = 0; v < shape.size(); ++v) {
-      const std::string pv = Reader::at(path, v);
-      const Json& xy = r.array(shape[v], pv, 2);
-      doc.points.back().push_back({r.coordinate(xy[0], pv + "[0]"), r.coordinate(xy[1], pv + "[1]")});
-    }
-  }
-  std::vector<Hierarchy_event> events = read_events(r, root, vertex_count);
-  std::vector<Hierarchy_triangle> triangles = read_triangles(r, root, vertex_count);
+  doc.points = std::move(points);
+  std::vector<Hierarchy_event> events = checked_events(r, streamed.raw_events, vertex_count);
+  std::vector<Hierarchy_triangle> triangles = checked_triangles(r, streamed.raw_triangles, vertex_count);
   if (triangles.empty()) r.fail("triangles", "expected at least the root triangle");
   if (r.index(r.field(root, "", "root"), "root", triangles.size(), "triangle index") != triangles.size() - 1)
     r.fail("root", "the root must be the last triangle");

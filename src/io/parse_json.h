@@ -57,11 +57,14 @@ inline void check_json_size(const std::string& text, const std::string& name) {
 /// Throws File_error starting with `name` for text beyond them, text that is
 /// not JSON and a number beyond the range of doubles (which the JSON grammar
 /// allows).
-inline nlohmann::ordered_json parse_json(std::istream& in, const std::string& source, const std::string& name) {
+/// With `callback`, nlohmann-json's parser callback, which sees every value
+/// as it is parsed and can drop it from the tree.
+inline nlohmann::ordered_json parse_json(std::istream& in, const std::string& source, const std::string& name,
+                                         const nlohmann::ordered_json::parser_callback_t& callback = nullptr) {
   const std::string text = read_text(in, source);
   check_json_size(text, name);
   try {
-    return nlohmann::ordered_json::parse(text);
+    return nlohmann::ordered_json::parse(text, callback);
   } catch (const nlohmann::ordered_json::parse_error& e) {
     throw File_error(name + ": not valid JSON (" + e.what() + ")");
   } catch (const nlohmann::ordered_json::out_of_range& e) {
