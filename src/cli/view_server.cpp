@@ -288,8 +288,12 @@ Response answer_with(unsigned status, std::string body, const char* type, unsign
   return res;
 }
 
+// JSON text of a value whose strings may hold bytes from the request or from
+// file names that are not UTF-8: those are replaced, never thrown about.
+std::string json_text(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 Response error_answer(unsigned status, const std::string& message, unsigned version = 11) {
-  return answer_with(status, json{{"error", message}}.dump(), json_type, version);
+  return answer_with(status, json_text(json{{"error", message}}), json_type, version);
 }
 
 // The status for a request the parser refused.
@@ -323,25 +327,35 @@ class View_answers {
     return parser;
   }
 
-  // The answer to one parsed request from `peer`.
+  // The answer to one parsed request from `peer`; what no handler expects
+  // is a 500, never an exception out of the connection (it would stop the
+  // server).
   Response answer(const Request& req, const std::string& peer) {
     const unsigned v = req.version();
     Response res = [&] {
-      if (!is_loopback_address(peer) || !own_host(req))
-        return error_answer(
-            403, "only requests from this machine for 127.0.0.1:" + std::to_string(port_) + " are served", v);
-      const std::string target(req.target());
-      if (req.method() == http::verb::get) return get(target, v);
-      if (req.method() == http::verb::post) return post(target, req.body(), v);
-      Response refused = error_answer(405, "only GET and POST are served", v);
-      refused.set(http::field::allow, "GET, POST");
-      return refused;
+      try {
+        return route(req, peer, v);
+      } catch (const std::exception& e) {
+        return error_answer(500, e.what(), v);
+      }
     }();
     res.keep_alive(req.keep_alive());
     return res;
   }
 
  private:
+  Response route(const Request& req, const std::string& peer, unsigned v) {
+    if (!is_loopback_address(peer) || !own_host(req))
+      return error_answer(403, "only requests from this machine for 127.0.0.1:" + std::to_string(port_) + " are served",
+                          v);
+    const std::string target(req.target());
+    if (req.method() == http::verb::get) return get(target, v);
+    if (req.method() == http::verb::post) return post(target, req.body(), v);
+    Response refused = error_answer(405, "only GET and POST are served", v);
+    refused.set(http::field::allow, "GET, POST");
+    return refused;
+  }
+
   // A page on another site could reach a loopback server through the
   // browser, by a DNS name that resolves to 127.0.0.1: only our own host
   // names are served.
@@ -395,7 +409,7 @@ class View_answers {
   // The page's own files, looked up by exact path: nothing else exists.
   Response get(const std::string& target, unsigned v) {
     if (target == "/api/info")
-      return api(v, [&] { return answer_with(200, info_json(session_).dump(), json_type, v); });
+      return api(v, [&] { return answer_with(200, json_text(info_json(session_)), json_type, v); });
     const Web_asset* asset = find_asset(target);
     if (!asset) return error_answer(404, "no such page: " + target, v);
     return answer_with(200, std::string(reinterpret_cast<const char*>(asset->data), asset->size),

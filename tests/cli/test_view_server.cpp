@@ -426,6 +426,13 @@ TEST_F(View_server_set, RawBytesGetTheAnswersOfAConnection) {
   const std::string chunked = request_head("POST", "/api/blend", 8000) + "Transfer-Encoding: chunked\r\n\r\n" +
                               "10000\r\n" + std::string(0x10000, ' ') + "\r\n1\r\n \r\n0\r\n\r\n";
   EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, chunked).rfind("HTTP/1.1 413", 0), 0u);
+  // A body that is not UTF-8 gets 400, its bytes replaced in the message (they made the message throw).
+  const std::string body = "{\"repair\xfd: true}";
+  const std::string not_utf8 = polyblend::cli::answer_request_bytes(
+      session, 8000,
+      request_head("POST", "/api/blend", 8000) + "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body);
+  EXPECT_EQ(not_utf8.rfind("HTTP/1.1 400", 0), 0u) << not_utf8;
+  EXPECT_NE(not_utf8.find("\"error\""), std::string::npos) << not_utf8;
   EXPECT_EQ(polyblend::cli::answer_request_bytes(session, 8000, request_head("PUT", "/", 8000) + "\r\n")
                 .rfind("HTTP/1.1 405", 0),
             0u);
