@@ -15,6 +15,12 @@ option(POLYBLEND_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 option(POLYBLEND_PORTABLE_LANES "Blend with plain C++ lanes even where SSE2 is there (src/blend/Lanes.h)" OFF)
 include(cmake/sanitizers.cmake)
 
+# Position-independent code by default, so that the static libraries link
+# into shared plugins too; BUILD_SHARED_LIBS=ON builds shared libraries.
+if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -43,6 +49,7 @@ add_library(polyblend_numeric
   src/base/Simplicity_sweep.cpp
   src/base/check_simple.cpp
   src/base/shape_measures.cpp
+  src/base/version.cpp
   # correspondence: turning functions, resampling
   src/correspondence/Turning_function_2.cpp
   src/correspondence/resample.cpp
@@ -68,8 +75,11 @@ add_library(polyblend_numeric
 )
 add_library(polyblend::numeric ALIAS polyblend_numeric)
 set_target_properties(polyblend_numeric PROPERTIES EXPORT_NAME numeric)
+# polyblend/version.h is generated from the project's version.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/polyblend/version.h @ONLY)
 target_include_directories(polyblend_numeric PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 # The private headers, by stage: never installed.
 target_include_directories(polyblend_numeric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -173,8 +183,25 @@ foreach(component numeric exact pictures)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT polyblend_${component}_targets NAMESPACE polyblend:: DESTINATION ${POLYBLEND_CMAKE_DIR})
 endforeach()
+# Shared libraries carry the version in their names; the ABI may change with
+# every minor version while the major is 0.
+foreach(target polyblend_numeric polyblend polyblend_pictures)
+  set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+endforeach()
+# The installed command finds the installed shared libraries beside it.
+set_target_properties(polyblend_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS polyblend_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/polyblend DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/polyblend/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/polyblend)
+# The .pc files find the prefix from where they are, so that an install
+# with --prefix (or a moved prefix) needs no reconfiguring.
+file(RELATIVE_PATH POLYBLEND_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+string(REGEX REPLACE "/$" "" POLYBLEND_PC_TO_PREFIX "${POLYBLEND_PC_TO_PREFIX}")
+foreach(name polyblend polyblend-numeric polyblend-pictures)
+  configure_file(cmake/${name}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${name}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
 configure_package_config_file(cmake/polyblendConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/polyblendConfig.cmake
   INSTALL_DESTINATION ${POLYBLEND_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/polyblendConfigVersion.cmake

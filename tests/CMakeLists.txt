@@ -43,6 +43,7 @@ if(NOT POLYBLEND_SANITIZE)
   add_test(NAME installed_numeric_consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer_numeric
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_numeric -DCLI=$<TARGET_FILE:polyblend_cli> -DNM=${CMAKE_NM}
+            -DCXX=${CMAKE_CXX_COMPILER}
             -DSHAPE_DIR=${POLYBLEND_TEST_DATA_DIR}/sets/paper-bird-donkey-n200 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_numeric/run.cmake)
 endif()
 polyblend_private_test(test_check_simple base/test_check_simple.cpp)

@@ -28,7 +28,9 @@
 #include <polyblend/io/poly.h>
 #include <polyblend/io/shape_file.h>
 #include <polyblend/io/svg_path.h>
+// the version
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
+#include <polyblend/version.h>
 
 #endif

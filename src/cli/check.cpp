@@ -11,7 +11,7 @@ void add_check(CLI::App& app, int& exit_code) {
   auto inputs = std::make_shared<std::vector<std::string>>();
   CLI::App* sub =
       app.add_subcommand("check", "Check exactly that polygons are simple (exit 0 all simple, 1 not, 2 unreadable)");
-  sub->add_option("shapes", *inputs, "Polygons (.poly)")->required()->check(CLI::ExistingFile);
+  sub->add_option("shapes", *inputs, "Polygons (.poly, .wkt, .svg)")->required()->check(CLI::ExistingFile);
   sub->callback([inputs, &exit_code] {
     const std::vector<Polygon_2d> shapes = read_shape_files(*inputs);
     exit_code = success;

@@ -161,6 +161,13 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void create_directories(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw File_error(dir + ": cannot create the directory: " + error.message());
+}
+
 void refuse_overwriting(const std::vector<Output_file>& outputs, const std::vector<std::string>& inputs) {
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     const Output_file& out = outputs[k];

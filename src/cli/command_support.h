@@ -37,6 +37,10 @@ void write_polygon(const std::string& path, const Polygon_2d& polygon, const std
 /// vertices back; false when the output is not simple.
 bool report_repair(const Repair_report& r, const std::string& what);
 
+/// Creates the directory `dir` and its parents where missing (nothing for an
+/// empty name); throws File_error naming it when it cannot.
+void create_directories(const std::string& dir);
+
 /// A file a command writes, with the flag that names it.
 struct Output_file {
   std::string flag, path;

@@ -16,7 +16,10 @@ void add_distance(CLI::App& app, int& exit_code) {
   };
   auto cmd = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("distance", "Turning-function distance of two shapes (Arkin et al. 1991)");
-  sub->add_option("shapes", cmd->inputs, "Two shapes (.poly)")->required()->expected(2)->check(CLI::ExistingFile);
+  sub->add_option("shapes", cmd->inputs, "Two shapes (.poly, .wkt, .svg)")
+      ->required()
+      ->expected(2)
+      ->check(CLI::ExistingFile);
   sub->add_flag("--details", cmd->details, "Also print the optimal shift and rotation");
   sub->callback([cmd, &exit_code] {
     const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);

@@ -7,6 +7,7 @@
 #include "shape_files.h"
 
 #include <polyblend/base/check_simple.h>
+#include <polyblend/base/limits.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
@@ -180,7 +181,8 @@ void add_eval(CLI::App& app, int& exit_code) {
       ->required()
       ->expected(2, -1)
       ->check(CLI::ExistingFile);
-  sub->add_option("--frames", cmd->frames, "Frames of the morph (default 101)")->check(CLI::Range(2, 100000));
+  sub->add_option("--frames", cmd->frames, "Frames of the morph (default 101)")
+      ->check(CLI::Range(std::size_t{2}, max_frames));
   sub->add_option("--strip", cmd->strip,
                   "Also draw seven frames of linear, hierarchical and paper blends to this .svg");
   cmd->construction.add_to(sub);

@@ -46,7 +46,7 @@ struct Hierarchy_command {
 void add_hierarchy(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Hierarchy_command>();
   CLI::App* sub = app.add_subcommand("hierarchy", "Build the compatible hierarchies of corresponding shapes");
-  sub->add_option("shapes", cmd->inputs, "Input shapes (.poly), all with the same vertex count")
+  sub->add_option("shapes", cmd->inputs, "Input shapes (.poly, .wkt, .svg), all with the same vertex count")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", cmd->output, "Hierarchy JSON to write")->required();

@@ -2,12 +2,15 @@
 
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
+#include <polyblend/version.h>
 
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv) {
   using namespace polyblend;
   CLI::App app{"polyblend: blend many polygonal shapes through compatible hierarchies of triangles"};
+  app.set_version_flag("--version", std::string("polyblend ") + polyblend::version());
   app.require_subcommand(1);
   int exit_code = cli::success;
   cli::add_commands(app, exit_code);
@@ -16,6 +19,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "polyblend: error: " << e.what() << " (see --help)\n";

@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace polyblend::cli {
@@ -128,6 +129,7 @@ struct Morph_command {
     view.insert(view.end(), all.begin(), all.end());
     if (numbered_files) {
       const Frame_names names(target);
+      create_directories(std::filesystem::path(names(0)).parent_path().string());  // frames/ of frames/%04d.png
       for (std::size_t k = 0; k < count; ++k) {
         const std::string file = names(k);
         if (extension == ".png")

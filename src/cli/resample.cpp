@@ -100,9 +100,7 @@ struct Resample_command {
     const std::vector<Polygon_2d> outlines = read_shape_files(inputs);
     const std::vector<Polygon_2d> shapes =
         naming_files(inputs, [&] { return corresponding_outlines(outlines, n, options); });
-    std::error_code error;
-    std::filesystem::create_directories(directory, error);
-    if (error) throw File_error(directory + ": cannot create the directory: " + error.message());
+    create_directories(directory);
     for (std::size_t s = 0; s < shapes.size(); ++s) write_poly(outputs[s], shapes[s]);
     std::cout << "resample: " << shapes.size() << " outlines of " << n << " corresponding vertices -> " << directory
               << '\n';

@@ -16,7 +16,9 @@ void add_stats(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Options>();
   CLI::App* sub =
       app.add_subcommand("stats", "Levels, triangles and inserted vertices for a set and each pair (paper Table 1)");
-  sub->add_option("shapes", cmd->inputs, "Two or more shapes (.poly)")->required()->check(CLI::ExistingFile);
+  sub->add_option("shapes", cmd->inputs, "Two or more shapes (.poly, .wkt, .svg)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] {
     if (cmd->inputs.size() < 2) throw CLI::ValidationError("shapes", "give at least two shapes");

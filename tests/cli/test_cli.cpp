@@ -2,6 +2,7 @@
 #include <polyblend/base/check_simple.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
+#include <polyblend/version.h>
 
 #include <gtest/gtest.h>
 
@@ -143,6 +144,13 @@ TEST_F(Cli, UnreadableHierarchyAndUsageErrorsGiveExitTwo) {
   const Outcome unwritable = run("hierarchy " + bird + " " + donkey + " -o " + path("no/such/dir/h.json"));
   EXPECT_EQ(unwritable.code, 2);
   EXPECT_TRUE(contains(unwritable.output, "cannot open the file for writing")) << unwritable.output;
+}
+
+TEST_F(Cli, VersionIsTheLibrarysVersion) {
+  const Outcome r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.output, std::string("polyblend ") + POLYBLEND_VERSION_STRING + "\n");
+  EXPECT_STREQ(polyblend::version(), POLYBLEND_VERSION_STRING);
 }
 
 TEST_F(Cli, HelpExitsZero) {
@@ -487,6 +495,22 @@ TEST_F(Cli, FramePatternsTakeOneNumberFieldOnly) {
   EXPECT_TRUE(std::filesystem::exists(path("g  1.svg")));
   ASSERT_EQ(run(morph + "'" + path("100%%-%d.svg") + "'").code, 0);
   EXPECT_TRUE(std::filesystem::exists(path("100%-2.svg")));
+}
+
+// Numbered frames go into their folder, which is made where missing.
+TEST_F(Cli, NumberedFramesMakeTheirFolder) {
+  const Outcome r =
+      run("morph " + specs + "dog-to-duck-via-turkey.json --frames 2 -o '" + path("new/frames/%d.svg") + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(path("new/frames/0.svg")));
+  EXPECT_TRUE(std::filesystem::exists(path("new/frames/1.svg")));
+}
+
+// eval takes as many frames as a morph, and no more.
+TEST_F(Cli, EvalFramesAreCappedLikeAMorphs) {
+  const Outcome r = run("eval " + bird + " " + donkey + " --frames 10001");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "--frames")) << r.output;
 }
 
 // Devices, pipes and folders are refused before they are opened: a device

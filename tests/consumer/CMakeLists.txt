@@ -5,3 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(polyblend 0.1 CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE polyblend::polyblend)
+# The static libraries linked into a shared plugin, which a program loads.
+add_library(plugin SHARED plugin.cpp)
+target_link_libraries(plugin PRIVATE polyblend::polyblend)
+add_executable(plugin_user plugin_user.cpp)
+target_link_libraries(plugin_user PRIVATE plugin)

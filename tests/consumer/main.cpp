@@ -3,9 +3,14 @@
 #include <polyblend/polyblend.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
+static_assert(POLYBLEND_VERSION ==
+              POLYBLEND_VERSION_MAJOR * 10000 + POLYBLEND_VERSION_MINOR * 100 + POLYBLEND_VERSION_PATCH);
+
 int main() {
+  if (std::strcmp(polyblend::version(), POLYBLEND_VERSION_STRING) != 0) return 1;  // the headers' library
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = Kernel::Point_2;
   const std::vector<std::vector<Point>> shapes{{Point(0, 0), Point(2, 0), Point(2, 2), Point(0, 2), Point(1, 1.5)},

@@ -7,3 +7,4 @@ polyblend_run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAK
                    -DCMAKE_BUILD_TYPE=Release)
 polyblend_run_step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 polyblend_run_step(${WORK_DIR}/build/consumer)
+polyblend_run_step(${WORK_DIR}/build/plugin_user)
