@@ -185,9 +185,10 @@ foreach(component numeric exact pictures)
 endforeach()
 # Shared libraries carry the version in their names; the ABI may change with
 # every minor version while the major is 0.
+# Each finds the others beside it wherever the prefix is.
 foreach(target polyblend_numeric polyblend polyblend_pictures)
   set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION}
-    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} INSTALL_RPATH "$ORIGIN")
 endforeach()
 # The installed command finds the installed shared libraries beside it.
 set_target_properties(polyblend_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

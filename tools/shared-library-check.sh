@@ -25,8 +25,9 @@ for name in polyblend polyblend_numeric polyblend_pictures; do
   fi
 done
 # The installed command resolves its libraries in the prefix, with no help.
-if ! env -u LD_LIBRARY_PATH ldd "$prefix/bin/polyblend" | grep -q "$libdir/libpolyblend.so.$abi"; then
-  echo "shared-library check: the installed polyblend does not load $libdir/libpolyblend.so.$abi" >&2
+loaded=$(env -u LD_LIBRARY_PATH ldd "$prefix/bin/polyblend" | sed -n "s/.*libpolyblend.so.$abi => \([^ ]*\).*/\1/p")
+if [ -z "$loaded" ] || [ "$(realpath "$loaded")" != "$(realpath "$libdir/libpolyblend.so.$abi")" ]; then
+  echo "shared-library check: the installed polyblend loads '$loaded', not $libdir/libpolyblend.so.$abi" >&2
   exit 1
 fi
 env -u LD_LIBRARY_PATH "$prefix/bin/polyblend" blend tests/data/sets/paper-bird-donkey-n200/*.poly \
