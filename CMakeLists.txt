@@ -20,6 +20,10 @@ include(cmake/sanitizers.cmake)
 if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
+# Position-independent code may otherwise not inline or specialise a
+# library's own functions, as if another library could replace them; none
+# does, and the blend is measurably faster for it.
+add_compile_options($<$<AND:$<COMPILE_LANGUAGE:CXX>,$<BOOL:${CMAKE_POSITION_INDEPENDENT_CODE}>>:-fno-semantic-interposition>)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
