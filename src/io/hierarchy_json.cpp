@@ -272,6 +272,8 @@ class Streamed_arrays {
                                              : other;
         return true;
       case Event::object_start:
+        if (depth == 2 && section_ == points) r_.fail(Reader::at("points", shapes.size()), "expected an array");
+        return true;
       case Event::array_start:
         if (depth == 2 && section_ == points) vertex_ = 0;  // a shape's array opens
         return true;

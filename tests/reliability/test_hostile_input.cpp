@@ -167,6 +167,11 @@ TEST(Hostile_json, WrongTypesNameTheField) {
             "h.json: events: expected an array");
   EXPECT_EQ(json_refusal(replaced(good, "{\"op\":\"remove\",\"vertex\":2,\"level\":1}", "[0]")),
             "h.json: events[0]: expected an object");
+  EXPECT_EQ(json_refusal(replaced(good, "\"points\": [", "\"points\": [{\"x\": [1, 2]}, ")),
+            "h.json: points[0]: expected an array");
+  EXPECT_EQ(json_refusal(replaced(good, "\"points\": [", "\"points\": [7, ")), "h.json: points[0]: expected an array");
+  EXPECT_EQ(json_refusal(replaced(good, "\"points\": [", "\"points\": [[[1, 2], {\"x\": 1}], ")),
+            "h.json: points[0][1]: expected an array");
   EXPECT_EQ(json_refusal(replaced(good, "\"base\":[1,3]", "\"base\":[1,3,2]")),
             "h.json: triangles[0].base: expected 2 elements, found 3");
   EXPECT_EQ(json_refusal(replaced(good, "\"level\":1,\"parent\"", "\"level\":true,\"parent\"")),
