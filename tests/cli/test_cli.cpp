@@ -497,6 +497,20 @@ TEST_F(Cli, FramePatternsTakeOneNumberFieldOnly) {
   EXPECT_TRUE(std::filesystem::exists(path("100%-2.svg")));
 }
 
+// A repair that moves the output by more than 1% of its size says so.
+TEST_F(Cli, RepairSaysWhenItMovedTheBlendFar) {
+  const std::string set = data + "/sets/letters-M-5fonts-n120/";
+  const std::string shapes = set + "glyph-cantarell-M.poly " + set + "glyph-dejavusansbold-M.poly " + set +
+                             "glyph-dejavuserifitalic-M.poly " + set + "glyph-liberationsans-M.poly " + set +
+                             "glyph-linlibertine-M.poly";
+  const Outcome far = run("blend " + shapes + " -w 0,0,0.3,0.7,0 --repair -o " + path("far.poly"));
+  EXPECT_EQ(far.code, 0) << far.output;
+  EXPECT_TRUE(contains(far.output, "the repair moved a vertex by")) << far.output;
+  const Outcome near = run("blend " + shapes + " -w 0.5,0.5,0,0,0 --repair -o " + path("near.poly"));
+  EXPECT_EQ(near.code, 0) << near.output;
+  EXPECT_FALSE(contains(near.output, "the repair moved")) << near.output;
+}
+
 // Numbered frames go into their folder, which is made where missing.
 TEST_F(Cli, NumberedFramesMakeTheirFolder) {
   const Outcome r =
