@@ -26,7 +26,7 @@ if command -v aarch64-linux-gnu-g++ >/dev/null; then
   ln -s /usr/include/boost "$headers_only/boost"
   ln -s /usr/include/nlohmann "$headers_only/nlohmann"
   for source in src/base/*.cpp src/correspondence/*.cpp src/blend/*.cpp src/io/*.cpp; do
-    aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude -Isrc \
+    aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude -I"$build/include" -Isrc \
       -isystem "$headers_only" -c "$source" -o /dev/null
   done
   echo "aarch64: the numeric target compiles"
