@@ -558,17 +558,17 @@ std::size_t Blender_engine::sole_shape(const Frame_weights& f) const {
 
 // The largest distance of a vertex of the polygon of `stop_level` from its
 // place in the plain blend, in units of the plain blend's bounding-box diagonal.
-double Blender_engine::largest_move(int stop_level) const {
-  double largest = 0, xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+double Blender_engine::largest_move(int stop_level) {
+  double largest = 0;
+  level_points_.clear();
   with_level_ids(stop_level, [&](const auto& ids) {
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const std::size_t v = ids[i];
-      const double x = plain_[2 * v], y = plain_[2 * v + 1];
-      xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
-      largest = std::max(largest, std::hypot(state_[2 * v] - x, state_[2 * v + 1] - y));
+      level_points_.push_back({plain_[2 * v], plain_[2 * v + 1]});
+      largest = std::max(largest, std::hypot(state_[2 * v] - plain_[2 * v], state_[2 * v + 1] - plain_[2 * v + 1]));
     }
   });
-  const double diagonal = std::hypot(xmax - xmin, ymax - ymin);
+  const double diagonal = bounding_box_diagonal(level_points_);
   return diagonal > 0 && std::isfinite(diagonal) ? largest / diagonal : 0.0;
 }
 

@@ -95,7 +95,7 @@ class Blender_engine {
   const Polygon_2d& output();
   void place_repaired(const Frame_weights& f, int stop_level);
   std::size_t sole_shape(const Frame_weights& f) const;
-  double largest_move(int stop_level) const;
+  double largest_move(int stop_level);
 
   const Numeric_hierarchy hierarchy_;  // a copy: it shares the data, which never changes
   const Numeric_layout& layout_;
@@ -103,8 +103,8 @@ class Blender_engine {
   std::unique_ptr<Level_repair> repair_;  // with repair on
   Repair_report report_;
   Simplicity_sweep sweep_;
-  std::vector<Point_2d> level_points_;  // a level polygon for the sweep
-  std::vector<Step> steps_;             // per slot, a padding slot included
+  Polygon_2d level_points_;  // a level polygon for the sweep and the measures
+  std::vector<Step> steps_;  // per slot, a padding slot included
   // Per vertex id: the slot of the triangle whose weights its linear blend
   // takes, the one that places it (the root's for the root's base).
   std::vector<std::uint32_t> vertex_slot_;
