@@ -65,13 +65,21 @@ class Reader : public internal::Json_reader {
   }
 
   std::size_t index(const Json& value, const std::string& path, std::size_t limit, const char* what) const {
+    return in_range(raw_index(value, path, what), path, limit, what);
+  }
+
+  // An index as the file gives it, before its range is known.
+  unsigned long long raw_index(const Json& value, const std::string& path, const char* what) const {
     // JSON integers from 0 up are unsigned; a negative one is signed.
     if (!value.is_number_unsigned()) fail(path, std::string("expected a non-negative integer (") + what + ")");
-    const auto v = value.get<unsigned long long>();
-    if (v >= limit)
-      fail(path, std::string(what) + " " + std::to_string(v) + " is out of range (at most " +
+    return value.get<unsigned long long>();
+  }
+
+  std::size_t in_range(unsigned long long value, const std::string& path, std::size_t limit, const char* what) const {
+    if (value >= limit)
+      fail(path, std::string(what) + " " + std::to_string(value) + " is out of range (at most " +
                      std::to_string(limit - 1) + ")");
-    return static_cast<std::size_t>(v);
+    return static_cast<std::size_t>(value);
   }
 
   int level(const Json& value, const std::string& path) const {
@@ -156,20 +164,6 @@ class Reader : public internal::Json_reader {
 // Indices as the file gives them, checked against their range once the
 // whole file is read (the points, which give the range, may come after
 // them); the path of a refusal is made again from the element's position.
-unsigned long long raw_index(const Reader& r, const Json& value, const std::string& path, const char* what) {
-  // JSON integers from 0 up are unsigned; a negative one is signed.
-  if (!value.is_number_unsigned()) r.fail(path, std::string("expected a non-negative integer (") + what + ")");
-  return value.get<unsigned long long>();
-}
-
-std::size_t in_range(const Reader& r, unsigned long long value, const std::string& path, std::size_t limit,
-                     const char* what) {
-  if (value >= limit)
-    r.fail(path, std::string(what) + " " + std::to_string(value) + " is out of range (at most " +
-                     std::to_string(limit - 1) + ")");
-  return static_cast<std::size_t>(value);
-}
-
 struct Raw_event {
   unsigned long long vertex = 0, after = 0, before = 0;
   int level = 0;  // 0 for an insertion
@@ -178,10 +172,10 @@ struct Raw_event {
 Raw_event read_event(const Reader& r, const Json& e, const std::string& path) {
   const Json& op = r.field(e, path, "op");
   Raw_event out;
-  out.vertex = raw_index(r, r.field(e, path, "vertex"), path + ".vertex", "vertex");
+  out.vertex = r.raw_index(r.field(e, path, "vertex"), path + ".vertex", "vertex");
   if (op == "insert") {
-    out.after = raw_index(r, r.field(e, path, "after"), path + ".after", "vertex");
-    out.before = raw_index(r, r.field(e, path, "before"), path + ".before", "vertex");
+    out.after = r.raw_index(r.field(e, path, "after"), path + ".after", "vertex");
+    out.before = r.raw_index(r.field(e, path, "before"), path + ".before", "vertex");
   } else if (op == "remove") {
     out.level = r.level(r.field(e, path, "level"), path + ".level");
   } else {
@@ -198,12 +192,12 @@ struct Raw_triangle {
 
 Raw_triangle read_triangle(const Reader& r, const Json& t, const std::string& path) {
   Raw_triangle out;
-  out.detail = raw_index(r, r.field(t, path, "detail"), path + ".detail", "vertex");
+  out.detail = r.raw_index(r.field(t, path, "detail"), path + ".detail", "vertex");
   const Json& base = r.array(r.field(t, path, "base"), path + ".base", 2);
-  for (int k = 0; k < 2; ++k) out.base[k] = raw_index(r, base[k], Reader::at(path + ".base", k), "vertex");
+  for (int k = 0; k < 2; ++k) out.base[k] = r.raw_index(base[k], Reader::at(path + ".base", k), "vertex");
   out.level = r.level(r.field(t, path, "level"), path + ".level");
   const Json& parent = r.field(t, path, "parent");
-  if (!parent.is_null()) out.parent = raw_index(r, parent, path + ".parent", "triangle index");
+  if (!parent.is_null()) out.parent = r.raw_index(parent, path + ".parent", "triangle index");
   return out;
 }
 
@@ -214,7 +208,7 @@ std::vector<Hierarchy_event> checked_events(const Reader& r, const std::vector<R
     const Raw_event& e = raw[i];
     const std::string path = Reader::at("events", i);
     const auto vertex = [&](unsigned long long v, const char* field) {
-      return static_cast<Vertex_id>(in_range(r, v, path + "." + field, vertex_count, "vertex"));
+      return static_cast<Vertex_id>(r.in_range(v, path + "." + field, vertex_count, "vertex"));
     };
     const Vertex_id v = vertex(e.vertex, "vertex");
     if (e.level == 0)
@@ -240,12 +234,12 @@ std::vector<Hierarchy_triangle> checked_triangles(const Reader& r, const std::ve
     const Raw_triangle& t = raw[i];
     const std::string path = Reader::at("triangles", i);
     Hierarchy_triangle tri;
-    tri.detail = static_cast<Vertex_id>(in_range(r, t.detail, path + ".detail", vertex_count, "vertex"));
+    tri.detail = static_cast<Vertex_id>(r.in_range(t.detail, path + ".detail", vertex_count, "vertex"));
     for (int k = 0; k < 2; ++k)
       tri.base[k] =
-          static_cast<Vertex_id>(in_range(r, t.base[k], Reader::at(path + ".base", k), vertex_count, "vertex"));
+          static_cast<Vertex_id>(r.in_range(t.base[k], Reader::at(path + ".base", k), vertex_count, "vertex"));
     tri.level = t.level;
-    if (t.parent) tri.parent = in_range(r, *t.parent, path + ".parent", raw.size(), "triangle index");
+    if (t.parent) tri.parent = r.in_range(*t.parent, path + ".parent", raw.size(), "triangle index");
     out.push_back(tri);
   }
   return out;
