@@ -16,10 +16,17 @@ void polyblend_fuzz::view_request(const std::uint8_t* data, std::size_t size) {
   static polyblend::Spec_morph session(POLYBLEND_FUZZ_SPEC_DIR "/dog-to-duck-via-turkey.json");
   const std::string answers =
       polyblend::cli::answer_request_bytes(session, 8000, std::string(reinterpret_cast<const char*>(data), size));
-  for (std::size_t at = answers.find("HTTP/"); at != std::string::npos; at = answers.find("HTTP/", at + 1))
-    if (answers.compare(at, 12, "HTTP/1.1 500") == 0 || answers.compare(at, 12, "HTTP/1.0 500") == 0)
-      violated("a request got 500: " + answers.substr(at, 200));
-  if (!answers.empty() && answers.rfind("HTTP/1.", 0) != 0) violated("an answer is not HTTP");
+  // The answers one after the other: a status line, headers, a body of
+  // Content-Length bytes (which may quote the request, "HTTP/1.1 500" too).
+  for (std::size_t at = 0; at < answers.size();) {
+    if (answers.compare(at, 7, "HTTP/1.") != 0) violated("an answer is not HTTP");
+    if (answers.compare(at + 9, 3, "500") == 0) violated("a request got 500: " + answers.substr(at, 300));
+    const std::size_t head_end = answers.find("\r\n\r\n", at);
+    const std::size_t length_at = answers.find("Content-Length: ", at);
+    if (head_end == std::string::npos || length_at == std::string::npos || length_at > head_end)
+      violated("an answer has no Content-Length");
+    at = head_end + 4 + std::stoul(answers.substr(length_at + 16, 20));
+  }
 }
 
 POLYBLEND_FUZZ_TARGET(view_request)
