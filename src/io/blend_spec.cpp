@@ -184,7 +184,12 @@ std::vector<std::string> read_shapes(const Reader& r, const Json& root) {
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const std::string path = json_element("shapes", i);
     out.push_back(r.resolved(r.text(shapes[i], path)));
-    if (!fs::exists(out.back())) r.fail(path, "file " + json_string(out.back()) + " does not exist");
+    // The error_code form, because a name the system cannot look up (too
+    // long, say) is bad input like a missing file, not an exception to leak.
+    std::error_code error;
+    if (!fs::exists(out.back(), error))
+      r.fail(path, "file " + json_string(out.back()) +
+                       (error ? " cannot be looked up: " + error.message() : std::string(" does not exist")));
   }
   return out;
 }

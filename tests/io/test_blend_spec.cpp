@@ -220,6 +220,14 @@ TEST(BlendSpecRefuses, MissingShapeFile) {
   EXPECT_NE(message.find("no-such-shape.poly\" does not exist"), std::string::npos) << message;
 }
 
+TEST(BlendSpecRefuses, ShapeFileNameTheSystemCannotLookUp) {
+  Json spec = valid_spec();
+  spec["shapes"][1] = std::string(5000, 'x') + ".poly";
+  const std::string message = refusal(spec);
+  EXPECT_EQ(message.rfind("spec.json: shapes[1]: file \"", 0), 0u) << message;
+  EXPECT_NE(message.find("cannot be looked up: File name too long"), std::string::npos) << message;
+}
+
 TEST(BlendSpecRefuses, UnknownGroup) {
   Json spec = valid_spec();
   spec["weights"]["tail"] = {1, 0, 0};
