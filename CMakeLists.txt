@@ -34,6 +34,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(pugixml 1.13 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -73,6 +74,7 @@ add_library(polyblend_numeric
   src/io/wkt_reader.cpp
   src/io/wkt.cpp
   src/io/svg_path.cpp
+  src/io/svg_document.cpp
   src/io/shape_file.cpp
   src/io/hierarchy_json.cpp
   src/io/blend_spec.cpp
@@ -90,6 +92,9 @@ target_include_directories(polyblend_numeric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 # Header-only and used in src/ only: nothing of them is exported.
 target_link_libraries(polyblend_numeric PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   $<BUILD_INTERFACE:Boost::headers>)
+# The SVG document reader's XML parser: a static polyblend_numeric passes it
+# on to the link of its users (cmake/polyblendConfig.cmake.in finds it).
+target_link_libraries(polyblend_numeric PRIVATE pugixml::pugixml)
 target_compile_options(polyblend_numeric PRIVATE -Wall -Wextra)
 if(POLYBLEND_PORTABLE_LANES)
   target_compile_definitions(polyblend_numeric PRIVATE POLYBLEND_PORTABLE_LANES)

@@ -4,7 +4,7 @@
 // are bugs.
 #include "fuzz_input.h"
 
-#include <polyblend/io/svg_path.h>
+#include <polyblend/io/svg_document.h>
 
 #include <cmath>
 

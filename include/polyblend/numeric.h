@@ -27,6 +27,7 @@
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/shape_file.h>
+#include <polyblend/io/svg_document.h>
 #include <polyblend/io/svg_path.h>
 // the version
 #include <polyblend/io/text_file.h>

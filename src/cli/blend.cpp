@@ -88,7 +88,7 @@ void add_blend(CLI::App& app, int& exit_code) {
   sub->add_option("shapes", cmd->inputs,
                   "Input shapes (.poly, .wkt, .svg; of different vertex counts, corresponded by arc length); optional "
                   "with --hierarchy")
-      ->check(CLI::ExistingFile);
+      ->check(existing_shape_file);
   sub->add_option("--hierarchy", cmd->hierarchy, "Use this hierarchy JSON instead of building one")
       ->check(CLI::ExistingFile);
   sub->add_option("--spec", cmd->spec, "A blend spec (groups, weights, keyframes; doc/weights.md)")

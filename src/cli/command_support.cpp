@@ -2,6 +2,7 @@
 #include "shape_files.h"
 
 #include <polyblend/io/poly.h>
+#include <polyblend/io/shape_file.h>
 #include <polyblend/io/text_file.h>
 #include <polyblend/io/wkt.h>
 #include <polyblend/pictures/svg.h>
@@ -168,12 +169,15 @@ void create_directories(const std::string& dir) {
   if (error) throw File_error(dir + ": cannot create the directory: " + error.message());
 }
 
+const CLI::Validator existing_shape_file(
+    [](std::string& name) { return CLI::ExistingFile(split_shape_file_name(name).file); }, "FILE");
+
 void refuse_overwriting(const std::vector<Output_file>& outputs, const std::vector<std::string>& inputs) {
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     const Output_file& out = outputs[k];
     if (out.path.empty()) continue;
     for (const std::string& input : inputs)
-      if (same_file(out.path, input))
+      if (same_file(out.path, split_shape_file_name(input).file))
         throw CLI::ValidationError(out.flag, "'" + out.path + "' is the input " + input +
                                                  "; writing it would destroy it (choose another output)");
     for (std::size_t j = 0; j < k; ++j)

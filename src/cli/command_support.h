@@ -20,6 +20,10 @@ namespace polyblend::cli {
 /// The seconds since `start`.
 double seconds_since(std::chrono::steady_clock::time_point start);
 
+/// Checks that a shape file exists: the file part of a name such as
+/// "icons.svg#heart" (split_shape_file_name).
+extern const CLI::Validator existing_shape_file;
+
 /// Refuses a --kernel other than epick and epeck.
 void require_kernel(const std::string& kernel);
 
@@ -49,7 +53,8 @@ struct Output_file {
 /// Refuses (exit 2, before anything is written) an output that is one of
 /// `inputs`, or that another output also names: the same file by identity
 /// (device and inode) when both exist, else the same absolute path, so that
-/// no spelling of a path (a link, "./", "..") overwrites an input.
+/// no spelling of a path (a link, "./", "..") overwrites an input. An input
+/// "icons.svg#heart" is the file icons.svg.
 /// Empty paths are outputs not asked for.
 void refuse_overwriting(const std::vector<Output_file>& outputs, const std::vector<std::string>& inputs);
 

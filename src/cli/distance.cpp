@@ -1,3 +1,4 @@
+#include "command_support.h"
 #include "commands.h"
 #include "shape_files.h"
 
@@ -16,10 +17,10 @@ void add_distance(CLI::App& app, int& exit_code) {
   };
   auto cmd = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("distance", "Turning-function distance of two shapes (Arkin et al. 1991)");
-  sub->add_option("shapes", cmd->inputs, "Two shapes (.poly, .wkt, .svg)")
+  sub->add_option("shapes", cmd->inputs, "Two shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
       ->expected(2)
-      ->check(CLI::ExistingFile);
+      ->check(existing_shape_file);
   sub->add_flag("--details", cmd->details, "Also print the optimal shift and rotation");
   sub->callback([cmd, &exit_code] {
     const std::vector<Polygon_2d> shapes = read_shape_files(cmd->inputs);

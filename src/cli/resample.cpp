@@ -114,9 +114,11 @@ void add_resample(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Resample_command>();
   CLI::App* sub =
       app.add_subcommand("resample", "Resample outlines by arc length into corresponding shapes of N vertices");
-  sub->add_option("shapes", cmd->inputs, "Outlines (.poly, .wkt or .svg), the first one the reference")
+  sub->add_option(
+         "shapes", cmd->inputs,
+         "Outlines (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline), the first one the reference")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_shape_file);
   sub->add_option("-n,--vertices", cmd->n, "The vertex count of every output, at least 3")
       ->required()
       ->check(CLI::NonNegativeNumber);  // a negative count would wrap around

@@ -9,7 +9,11 @@ namespace polyblend::cli {
 
 std::string extension_of(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
-std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+std::string stem_of(const std::string& path) {
+  const Shape_file_name name = split_shape_file_name(path);
+  const std::string stem = std::filesystem::path(name.file).stem().string();
+  return name.fragment.empty() ? stem : stem + "-" + name.fragment;
+}
 
 std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths) {
   std::vector<Polygon_2d> shapes = read_shape_files(paths);

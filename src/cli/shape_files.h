@@ -13,7 +13,7 @@ namespace polyblend::cli {
 /// ".poly" of "dir/a.poly"; empty when the name has no dot.
 std::string extension_of(const std::string& path);
 
-/// "a" of "dir/a.poly".
+/// "a" of "dir/a.poly", "a-head" of "dir/a.svg#head".
 std::string stem_of(const std::string& path);
 
 /// The shapes of `paths`, ready to blend (outlines_to_blend): as read when

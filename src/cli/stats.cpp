@@ -1,3 +1,4 @@
+#include "command_support.h"
 #include "commands.h"
 #include "session.h"
 #include "shape_files.h"
@@ -16,9 +17,10 @@ void add_stats(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Options>();
   CLI::App* sub =
       app.add_subcommand("stats", "Levels, triangles and inserted vertices for a set and each pair (paper Table 1)");
-  sub->add_option("shapes", cmd->inputs, "Two or more shapes (.poly, .wkt, .svg)")
+  sub->add_option("shapes", cmd->inputs,
+                  "Two or more shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_shape_file);
   cmd->construction.add_to(sub);
   sub->callback([cmd, &exit_code] {
     if (cmd->inputs.size() < 2) throw CLI::ValidationError("shapes", "give at least two shapes");

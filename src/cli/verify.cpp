@@ -46,7 +46,7 @@ void add_verify(CLI::App& app, int& exit_code) {
   CLI::App* sub =
       app.add_subcommand("verify", "Check a hierarchy JSON exactly (exit 0 valid, 1 invalid, 2 unreadable)");
   sub->add_option("hierarchy", cmd->hierarchy, "Hierarchy JSON")->required()->check(CLI::ExistingFile);
-  sub->add_option("shapes", cmd->inputs, "The input shapes it must start from (optional)")->check(CLI::ExistingFile);
+  sub->add_option("shapes", cmd->inputs, "The input shapes it must start from (optional)")->check(existing_shape_file);
   sub->add_option("--kernel", cmd->kernel, "epick or epeck (default: epeck when the file has rational coordinates)");
   sub->callback([cmd, &exit_code] {
     if (!cmd->kernel.empty()) require_kernel(cmd->kernel);

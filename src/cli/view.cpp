@@ -1,4 +1,5 @@
 // polyblend view: the interactive blend in the browser (doc/view.md).
+#include "command_support.h"
 #include "commands.h"
 #include "session.h"
 #include "shape_files.h"
@@ -63,9 +64,10 @@ struct View_command {
 void add_view(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<View_command>();
   CLI::App* sub = app.add_subcommand("view", "Blend interactively in the browser: a page served on 127.0.0.1");
-  sub->add_option("inputs", cmd->inputs, "A spec (.json) or the shapes (.poly, .wkt, .svg)")
+  sub->add_option("inputs", cmd->inputs,
+                  "A spec (.json) or the shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_shape_file);
   sub->add_option("--port", cmd->port, "The port on 127.0.0.1 (default: a free one)")->check(CLI::Range(0, 65535));
   sub->add_flag("--open", cmd->open, "Also open the page in the system's browser");
   cmd->blending.add_to(sub, false);

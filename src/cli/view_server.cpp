@@ -200,12 +200,6 @@ std::string blend_text(Spec_morph& session, const Frame_request& r) {
   return out + '}';
 }
 
-std::string stem_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return name.substr(0, name.rfind('.'));
-}
-
 json info_json(const Spec_morph& session) {
   const Blend_spec& spec = session.spec();
   const Numeric_hierarchy& h = session.hierarchy();

@@ -186,9 +186,10 @@ std::vector<std::string> read_shapes(const Reader& r, const Json& root) {
     out.push_back(r.resolved(r.text(shapes[i], path)));
     // The error_code form, because a name the system cannot look up (too
     // long, say) is bad input like a missing file, not an exception to leak.
+    const std::string file = split_shape_file_name(out.back()).file;  // without an SVG's #fragment
     std::error_code error;
-    if (!fs::exists(out.back(), error))
-      r.fail(path, "file " + json_string(out.back()) +
+    if (!fs::exists(file, error))
+      r.fail(path, "file " + json_string(file) +
                        (error ? " cannot be looked up: " + error.message() : std::string(" does not exist")));
   }
   return out;

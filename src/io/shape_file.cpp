@@ -3,18 +3,43 @@
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/limits.h>
 #include <polyblend/io/poly.h>
-#include <polyblend/io/svg_path.h>
+#include <polyblend/io/svg_document.h>
 #include <polyblend/io/wkt.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace polyblend {
 
+Shape_file_name split_shape_file_name(const std::string& name) {
+  const std::size_t slash = name.rfind('/');
+  const std::size_t hash = name.find('#', slash == std::string::npos ? 0 : slash + 1);
+  if (hash == std::string::npos || hash < 4 || name.compare(hash - 4, 4, ".svg") != 0) return {name, ""};
+  return {name.substr(0, hash), name.substr(hash + 1)};
+}
+
+namespace {
+
+Polygon_2d read_svg_shape(const Shape_file_name& name) {
+  Svg_file_options options;
+  const std::string& f = name.fragment;
+  if (!f.empty() && std::all_of(f.begin(), f.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    if (f.size() > 9) throw File_error(name.file + ": there is no outline #" + f);
+    options.outline = std::stoul(f);
+  } else {
+    options.id = f;
+  }
+  return read_svg_file(name.file, options);
+}
+
+}  // namespace
+
 Polygon_2d read_shape_file(const std::string& path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
+  const Shape_file_name name = split_shape_file_name(path);
+  const std::string extension = std::filesystem::path(name.file).extension().string();
+  if (extension == ".svg") return read_svg_shape(name);
   if (extension == ".poly") return read_poly(path);
   if (extension == ".wkt") return read_wkt_polygon(path);
-  if (extension == ".svg") return read_svg_file(path);
   throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
 }
 

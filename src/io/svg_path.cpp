@@ -1,13 +1,12 @@
 #include <polyblend/base/limits.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/io/svg_path.h>
-#include "io/read_text.h"
+#include "io/svg_path_data.h"
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -411,15 +410,6 @@ Polygon_2d flatten(const Subpath& subpath, double tolerance, std::size_t room, c
   return points;
 }
 
-double absolute_area(const Polygon_2d& polygon) {
-  double twice = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Point_2d &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
-    twice += a.x * b.y - a.y * b.x;
-  }
-  return std::abs(twice) / 2;
-}
-
 Polygon_2d chosen_contour(std::vector<Polygon_2d> contours, const Svg_path_options& options,
                           const std::string& source) {
   std::size_t chosen = 0;
@@ -432,77 +422,50 @@ Polygon_2d chosen_contour(std::vector<Polygon_2d> contours, const Svg_path_optio
       throw File_error(source + ": contour " + std::to_string(chosen) + " has fewer than 3 distinct vertices");
   } else {
     std::vector<double> areas;
-    for (const Polygon_2d& contour : contours) areas.push_back(absolute_area(contour));
+    for (const Polygon_2d& contour : contours) areas.push_back(internal::absolute_area(contour));
     chosen = static_cast<std::size_t>(std::max_element(areas.begin(), areas.end()) - areas.begin());
     if (!(areas[chosen] > 0)) throw File_error(source + ": no contour of the path encloses an area");
   }
   return std::move(contours[chosen]);
 }
 
-// The offsets of the value of the `d` attribute of the first <path> element
-// that has one, by a scan that skips comments and reads attributes as
-// name="value" or name='value'.
-std::optional<std::pair<std::size_t, std::size_t>> find_path_data(const std::string& text) {
-  auto space = [&](std::size_t at) { return at < text.size() && is_space(text[at]); };
-  for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
-    if (text.compare(at, 4, "<!--") == 0) {
-      at = text.find("-->", at + 4);
-      if (at == std::string::npos) break;
-      continue;
-    }
-    if (text.compare(at, 5, "<path") != 0 || !(space(at + 5) || text[at + 5] == '/' || text[at + 5] == '>')) continue;
-    for (std::size_t i = at + 5;;) {
-      while (space(i)) ++i;
-      const std::size_t name = i;
-      while (i < text.size() && !is_space(text[i]) && text[i] != '=' && text[i] != '>' && text[i] != '/') ++i;
-      if (i == name) break;  // the end of the tag, or not an attribute
-      const std::string attribute = text.substr(name, i - name);
-      while (space(i)) ++i;
-      if (i == text.size() || text[i] != '=') break;
-      do ++i;
-      while (space(i));
-      if (i == text.size() || (text[i] != '"' && text[i] != '\'')) break;
-      const std::size_t end = text.find(text[i], i + 1);
-      if (end == std::string::npos) break;
-      if (attribute == "d") return std::make_pair(i + 1, end);
-      i = end + 1;
-    }
+}  // namespace
+
+namespace internal {
+
+std::vector<Polygon_2d> path_outlines(const std::string& d, double tolerance, std::size_t room,
+                                      const std::string& source) {
+  const std::vector<Subpath> subpaths = Path_parser(d, source).parse();
+  if (tolerance == 0) tolerance = default_tolerance(subpaths);
+  std::vector<Polygon_2d> outlines;
+  std::size_t flattened = 0;
+  for (const Subpath& subpath : subpaths) {
+    outlines.push_back(flatten(subpath, tolerance, room - flattened, source));
+    flattened += outlines.back().size();
   }
-  return std::nullopt;
+  return outlines;
 }
 
-}  // namespace
+double absolute_area(const Polygon_2d& polygon) {
+  double twice = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point_2d &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    twice += a.x * b.y - a.y * b.x;
+  }
+  return std::abs(twice) / 2;
+}
+
+}  // namespace internal
 
 Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options, const std::string& source) {
   if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
     throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
                         "Svg_path_options::tolerance must be finite and >= 0");
-  const std::vector<Subpath> subpaths = Path_parser(d, source).parse();
-  const double tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance(subpaths);
-  std::vector<Polygon_2d> contours;
-  std::size_t flattened = 0;
-  for (const Subpath& subpath : subpaths) {
-    contours.push_back(flatten(subpath, tolerance, max_file_vertices - flattened, source));
-    flattened += contours.back().size();
-  }
-  Polygon_2d polygon = chosen_contour(std::move(contours), options, source);
+  Polygon_2d polygon =
+      chosen_contour(internal::path_outlines(d, options.tolerance, max_file_vertices, source), options, source);
   if (options.flip_y)
     for (Point_2d& p : polygon) p.y = 0.0 - p.y;  // not -p.y, which would turn 0 into -0
   return polygon;
-}
-
-Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_path_options& options) {
-  const std::string text = internal::read_text(in, source);
-  const auto data = find_path_data(text);
-  if (!data) throw File_error(source + ": no <path> element with a d attribute");
-  const auto line = 1 + std::count(text.begin(), text.begin() + data->first, '\n');
-  return read_svg_path(text.substr(data->first, data->second - data->first), options,
-                       source + ":" + std::to_string(line));
-}
-
-Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options) {
-  std::ifstream in = internal::open_for_reading(path);
-  return read_svg_document(in, path, options);
 }
 
 }  // namespace polyblend

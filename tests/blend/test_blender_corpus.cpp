@@ -9,7 +9,7 @@
 #include <polyblend/correspondence/resample.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
-#include <polyblend/io/svg_path.h>
+#include <polyblend/io/svg_document.h>
 #include <polyblend/io/wkt.h>
 
 #include <gtest/gtest.h>

@@ -306,6 +306,40 @@ TEST_F(Cli, ShapesAreReadByExtension) {
   EXPECT_EQ(run("check " + write("shape.txt", "4\n")).code, 2);
 }
 
+TEST_F(Cli, AnSvgFragmentPicksOneOutline) {
+  const std::string person = data + "/svg/material-style-person.svg";
+  const Outcome ambiguous = run("check " + person);
+  EXPECT_EQ(ambiguous.code, 2);
+  EXPECT_TRUE(contains(ambiguous.output, person + ": 2 outlines are filled")) << ambiguous.output;
+  EXPECT_TRUE(contains(ambiguous.output, "\n  #2 <path id=\"person\"> on line 1, subpath 2 of 2")) << ambiguous.output;
+  EXPECT_EQ(run("check " + person + "#1").code, 0);
+  const Outcome missing = run("check " + path("absent.svg") + "#1");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(contains(missing.output, "File does not exist: " + path("absent.svg"))) << missing.output;
+  // Each outline of the one file is its own output, and a spec takes them too.
+  const Outcome r = run("resample " + person + "#1 " + person + "#2 -n 40 -o " + path("out"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(polyblend::read_poly(path("out/material-style-person-1.poly")).size(), 40u);
+  EXPECT_EQ(polyblend::read_poly(path("out/material-style-person-2.poly")).size(), 40u);
+  const std::string boxes = write("boxes.svg",
+                                  "<svg><rect id=\"a\" width=\"2\" height=\"2\"/>"
+                                  "<rect id=\"b\" x=\"5\" width=\"3\" height=\"1\"/></svg>");
+  const std::string spec = write("s.json",
+                                 "{\"shapes\": [\"boxes.svg#a\", \"boxes.svg#1\"], \"groups\": "
+                                 "[{\"name\": \"all\", \"ranges\": [[0, 3]]}], "
+                                 "\"weights\": {\"all\": [0.5, 0.5]}}");
+  const Outcome blended = run("blend --spec " + spec + " -o " + path("b.poly"));
+  ASSERT_EQ(blended.code, 0) << blended.output;
+  EXPECT_EQ(polyblend::read_poly(path("b.poly")).size(), 4u);
+  static_cast<void>(boxes);  // named by the spec, beside it
+  // An output is never the file of an input, fragment or not.
+  const std::string copy = path("copy.svg");
+  std::filesystem::copy_file(data + "/svg/material-style-heart.svg", copy);
+  const Outcome overwrite = run("blend " + copy + "#1 " + copy + " -o " + copy);
+  EXPECT_EQ(overwrite.code, 2);
+  EXPECT_TRUE(contains(overwrite.output, "is the input")) << overwrite.output;
+}
+
 TEST_F(Cli, BlendCorrespondsShapesOfDifferentVertexCounts) {
   const std::string star =
       write("star.wkt", "POLYGON ((0 3, 1 1, 3 1, 1.5 -0.5, 2 -3, 0 -1.5, -2 -3, -1.5 -0.5, -3 1, -1 1, 0 3))");

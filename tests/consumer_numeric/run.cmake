@@ -39,7 +39,7 @@ set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
 foreach(module polyblend-numeric polyblend polyblend-pictures)
   polyblend_run_step(pkg-config --exists --print-errors ${module})
 endforeach()
-execute_process(COMMAND pkg-config --cflags --libs polyblend-numeric OUTPUT_VARIABLE flags
+execute_process(COMMAND pkg-config --static --cflags --libs polyblend-numeric OUTPUT_VARIABLE flags
                 OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "pkg-config polyblend-numeric failed")

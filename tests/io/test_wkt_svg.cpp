@@ -411,42 +411,6 @@ TEST(Svg_path, DrawingAfterClosepathStartsASubpathAtTheSamePoint) {
   EXPECT_EQ(svg("M1 1 H10 V10 Z L1 -5 h5 z", options), (Polygon_2d{{1, 1}, {1, -5}, {6, -5}}));
 }
 
-TEST(Svg_path, ReadsTheFirstPathOfAFile) {
-  const std::string path = temporary_file("polyblend_svg_path.svg",
-                                          "<?xml version=\"1.0\"?>\n"
-                                          "<svg xmlns=\"http://www.w3.org/2000/svg\">\n"
-                                          "  <!-- <path d=\"M 9 9 L 8 8 L 9 8 Z\"/> -->\n"
-                                          "  <pathology d=\"M 7 7 L 8 8 L 9 8 Z\"/>\n"
-                                          "  <path id=\"d\" fill=\"red\"/>\n"
-                                          "  <path\n    id = 'shape' d = 'M 0 0 L 10 0\n L 10 10 Z'/>\n"
-                                          "  <path d=\"M 5 5 L 6 5 L 6 6 Z\"/>\n"
-                                          "</svg>\n");
-  EXPECT_EQ(read_svg_file(path), (Polygon_2d{{0, 0}, {10, 0}, {10, -10}}));
-  std::filesystem::remove(path);
-}
-
-TEST(Svg_path, FileErrorsNameTheFileAndTheLine) {
-  const std::string path =
-      temporary_file("polyblend_svg_path_bad.svg", "<svg>\n\n  <path d=\"M 0 0 L 10\"/>\n</svg>\n");
-  try {
-    read_svg_file(path);
-    ADD_FAILURE() << "accepted";
-  } catch (const File_error& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path + ":3: character 11 of the path data: expected a number, found the end of the path data");
-  }
-  const std::string none = temporary_file("polyblend_svg_path_none.svg", "<svg><rect width=\"3\"/></svg>");
-  try {
-    read_svg_file(none);
-    ADD_FAILURE() << "accepted";
-  } catch (const File_error& e) {
-    EXPECT_EQ(std::string(e.what()), none + ": no <path> element with a d attribute");
-  }
-  std::filesystem::remove(path);
-  std::filesystem::remove(none);
-  EXPECT_THROW(read_svg_file("/nonexistent/polyblend.svg"), File_error);
-}
-
 // --- SVG path data: malformed input ------------------------------------------
 
 TEST(Svg_path_errors, EmptyData) {

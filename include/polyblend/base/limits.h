@@ -26,6 +26,10 @@ constexpr std::size_t max_text_bytes = std::size_t{256} << 20;
 /// needs 4 levels, a blend spec 5): the parsed tree is copied recursively.
 constexpr std::size_t max_json_depth = 64;
 
+/// The deepest nesting of elements an SVG document may have: the reader
+/// walks the element tree recursively.
+constexpr std::size_t max_svg_depth = 256;
+
 /// The most members of one JSON object: an object that keeps its members in
 /// file order finds a key by a linear search, so many members would take
 /// quadratic time.

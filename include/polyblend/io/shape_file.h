@@ -12,9 +12,21 @@
 
 namespace polyblend {
 
+/// A shape file name split into the file and, for an SVG file, the outline
+/// it picks: "icons.svg#heart" is the element of id "heart" of icons.svg,
+/// "icons.svg#2" its outline number 2 (Svg_file_options::id and outline).
+struct Shape_file_name {
+  std::string file;      ///< the file to read
+  std::string fragment;  ///< what follows the '#', or ""
+};
+/// `name` split at the first '#' after its last '/' when the part before it
+/// ends in ".svg"; any other name is a file name as it stands.
+Shape_file_name split_shape_file_name(const std::string& name);
+
 /// Reads one outline from a .poly, .wkt or .svg file (read_poly,
-/// read_wkt_polygon, read_svg_file with its default options). Throws
-/// File_error naming the file, for an unknown extension too.
+/// read_wkt_polygon, read_svg_file with the outline that the name's
+/// fragment picks). Throws File_error naming the file, for an unknown
+/// extension too.
 Polygon_2d read_shape_file(const std::string& path);
 
 /// One outline per path (read_shape_file).

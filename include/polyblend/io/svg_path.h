@@ -50,19 +50,6 @@ struct Svg_path_options {
 Polygon_2d read_svg_path(const std::string& d, const Svg_path_options& options = {},
                          const std::string& source = "path");
 
-/// read_svg_path on the `d` attribute of the first `<path>` element of an SVG
-/// file that has one. The file is scanned, not parsed as XML: comments are
-/// skipped, attribute values are taken as written (character references are
-/// not decoded), and `transform` attributes, styles and the viewBox are
-/// ignored, so the coordinates are those of the path data. Error messages
-/// name the file and the line where the path data starts:
-/// "drawing.svg:12: character 7 of the path data: reason".
-Polygon_2d read_svg_file(const std::string& path, const Svg_path_options& options = {});
-
-/// read_svg_file on an SVG document read from `in`; error messages name
-/// `source` as read_svg_file names the file.
-Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_path_options& options = {});
-
 }  // namespace polyblend
 
 #endif

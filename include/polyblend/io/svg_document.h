@@ -1,0 +1,69 @@
+/// \file
+/// SVG documents as polygon input (kernel-free): the drawn shapes of a
+/// document, with their transforms and styles, or one chosen by id or number.
+#ifndef POLYBLEND_IO_SVG_DOCUMENT_H
+#define POLYBLEND_IO_SVG_DOCUMENT_H
+
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/Point_2d.h>
+
+#include <cstddef>
+#include <istream>
+#include <optional>
+#include <string>
+
+namespace polyblend {
+
+/// Which outline read_svg_file takes from a document, and how it flattens
+/// curves.
+struct Svg_file_options {
+  /// The largest distance, in the document's units (after transforms),
+  /// between a curve and its chords. 0, the default, means 1/1000 of the
+  /// diagonal of each shape's own points, as Svg_path_options::tolerance.
+  double tolerance = 0.0;
+  /// Negate y after the transforms (Svg_path_options::flip_y).
+  bool flip_y = true;
+  /// The element to read by its `id`: its outline, or the one outline of the
+  /// shapes inside it, drawn or not. Empty, the default: the one outline
+  /// that the document fills.
+  std::string id;
+  /// The outline to read by its number: the outlines of every shape
+  /// element, drawn or not, counted from 0 in document order, one per
+  /// subpath (the numbers that a refusal lists). Not together with `id`.
+  std::optional<std::size_t> outline;
+};
+
+/// One outline from an SVG document, parsed as XML.
+///
+/// Shapes: `<path>`, `<polygon>`, `<polyline>`, `<rect>` (with rounded
+/// corners), `<circle>` and `<ellipse>`, inside `<svg>`, `<g>`, `<a>` and
+/// `<switch>`, each mapped by its own `transform` and its ancestors'
+/// (matrix, translate, scale, rotate, skewX, skewY). A shape is drawn unless
+/// its fill is `none` or `transparent`, its fill-opacity is 0, it is
+/// `visibility: hidden`, or it or an ancestor is `display: none` or has
+/// opacity 0, or it lies inside an element that is never drawn (`<defs>`,
+/// `<clipPath>`, `<mask>`, `<symbol>`, ...). Those properties come from
+/// presentation attributes, `style` attributes and `<style>` sheets with type,
+/// class, id and universal selectors.
+///
+/// Without a choice in `options`, the document must fill exactly one outline
+/// that encloses an area: the invisible frames of icon sets, unfilled strokes
+/// and empty subpaths do not count. Several filled outlines (a compound path,
+/// a shape with holes, several shapes) are refused with a list of them and
+/// their numbers, and so is a document that draws `<text>`, `<image>`,
+/// `<use>` or `<foreignObject>`, whose outlines polyblend does not read.
+///
+/// Throws File_error naming `source` (and the line of the element, as
+/// "drawing.svg:12: ...") for what is not XML, not SVG, malformed data,
+/// units other than px, a nested `<svg>` with a viewBox, CSS selectors it
+/// does not follow where they set those properties, and the refusals above.
+/// Throws Invalid_input for a negative or non-finite tolerance, or both `id`
+/// and `outline` set.
+Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_file_options& options = {});
+
+/// read_svg_document on the file `path`.
+Polygon_2d read_svg_file(const std::string& path, const Svg_file_options& options = {});
+
+}  // namespace polyblend
+
+#endif

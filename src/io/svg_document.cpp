@@ -1,0 +1,626 @@
+#include <polyblend/base/limits.h>
+#include <polyblend/io/poly.h>
+#include <polyblend/io/svg_document.h>
+#include "io/read_text.h"
+#include "io/svg_path_data.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace polyblend {
+
+namespace {
+
+// The outlines a refusal lists before it says how many more there are.
+constexpr std::size_t listed_outlines = 20;
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
+
+std::string_view trimmed(std::string_view text) {
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+// The element name without a namespace prefix, or "" for an element of
+// another namespace (an editor's own elements, as sodipodi:namedview).
+std::string_view svg_name(const pugi::xml_node& node) {
+  const std::string_view name = node.name();
+  const std::size_t colon = name.find(':');
+  if (colon == std::string_view::npos) return name;
+  return name.substr(0, colon) == "svg" ? name.substr(colon + 1) : std::string_view();
+}
+
+// An affine map, SVG's matrix(a b c d e f): p -> (a x + c y + e, b x + d y + f).
+struct Affine {
+  double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+
+  Point_2d operator()(const Point_2d& p) const { return {a * p.x + c * p.y + e, b * p.x + d * p.y + f}; }
+  // This map after m.
+  Affine operator*(const Affine& m) const {
+    return {a * m.a + c * m.b, b * m.a + d * m.b,     a * m.c + c * m.d,
+            b * m.c + d * m.d, a * m.e + c * m.f + e, b * m.e + d * m.f + f};
+  }
+  // The most it stretches a length: its larger singular value.
+  double stretch() const {
+    const double s = a * a + b * b + c * c + d * d, det = a * d - b * c;
+    return std::sqrt((s + std::sqrt(std::max(0.0, s * s - 4 * det * det))) / 2);
+  }
+};
+
+// The element and line that messages name.
+struct Place {
+  std::string source;
+  std::size_t line = 0;
+
+  std::string name() const { return source + ":" + std::to_string(line); }
+  std::string prefix() const { return name() + ": "; }
+  [[noreturn]] void fail(const std::string& reason) const { throw File_error(prefix() + reason); }
+};
+
+// Numbers and words of attribute values (transform lists, points, lengths),
+// with whitespace and commas between them.
+class Scanner {
+ public:
+  Scanner(std::string_view text, Place place, std::string_view what)
+      : text_(text), place_(std::move(place)), what_(what) {}
+
+  void skip_separators() {
+    while (at_ < text_.size() && (is_space(text_[at_]) || text_[at_] == ',')) ++at_;
+  }
+  bool at_end() {
+    skip_separators();
+    return at_ == text_.size();
+  }
+  bool at(char c) {
+    while (at_ < text_.size() && is_space(text_[at_])) ++at_;
+    if (at_ < text_.size() && text_[at_] == c) return ++at_, true;
+    return false;
+  }
+  std::string_view word() {
+    skip_separators();
+    const std::size_t begin = at_;
+    while (at_ < text_.size() && std::isalpha(static_cast<unsigned char>(text_[at_]))) ++at_;
+    return text_.substr(begin, at_ - begin);
+  }
+  std::optional<double> number() {
+    skip_separators();
+    const char* first = text_.data() + at_ + (at_ < text_.size() && text_[at_] == '+');
+    double value = 0;
+    const auto [end, ec] = std::from_chars(first, text_.data() + text_.size(), value);
+    if (ec == std::errc::result_out_of_range) fail("a number beyond the range of doubles");
+    if (ec != std::errc() || !std::isfinite(value)) return std::nullopt;
+    at_ = static_cast<std::size_t>(end - text_.data());
+    return value;
+  }
+  double required_number() {
+    if (auto value = number()) return *value;
+    fail("expected a number");
+  }
+  std::string_view rest() { return text_.substr(at_); }
+  std::size_t position() {
+    skip_separators();
+    return at_;
+  }
+  [[noreturn]] void fail(const std::string& reason) const { fail(reason, at_); }
+  [[noreturn]] void fail(const std::string& reason, std::size_t at) const {
+    place_.fail(std::string(what_) + " \"" + std::string(text_) + "\": " + reason + " at character " +
+                std::to_string(at + 1));
+  }
+
+ private:
+  std::string_view text_;
+  Place place_;
+  std::string_view what_;
+  std::size_t at_ = 0;
+};
+
+// SVG 1.1 section 7.6: transform functions, applied right to left.
+Affine parse_transform(std::string_view text, const Place& place) {
+  Scanner scan(text, place, "transform");
+  Affine result;
+  while (!scan.at_end()) {
+    const std::size_t begin = scan.position();
+    const std::string name(scan.word());
+    if (!scan.at('(')) scan.fail(name.empty() ? "expected a transform function" : "expected '(' after " + name);
+    std::vector<double> v;
+    while (!scan.at(')')) v.push_back(scan.required_number());
+    auto arguments = [&](std::initializer_list<std::size_t> counts) {
+      if (std::find(counts.begin(), counts.end(), v.size()) == counts.end())
+        scan.fail(name + " with " + std::to_string(v.size()) + " arguments", begin);
+    };
+    const double radians = v.empty() ? 0 : v[0] * std::acos(-1.0) / 180;
+    Affine m;
+    if (name == "matrix") {
+      arguments({6});
+      m = {v[0], v[1], v[2], v[3], v[4], v[5]};
+    } else if (name == "translate") {
+      arguments({1, 2});
+      m.e = v[0], m.f = v.size() == 2 ? v[1] : 0;
+    } else if (name == "scale") {
+      arguments({1, 2});
+      m.a = v[0], m.d = v.size() == 2 ? v[1] : v[0];
+    } else if (name == "rotate") {
+      arguments({1, 3});
+      const Affine turn{std::cos(radians), std::sin(radians), -std::sin(radians), std::cos(radians), 0, 0};
+      if (v.size() == 1)
+        m = turn;
+      else
+        m = Affine{1, 0, 0, 1, v[1], v[2]} * turn * Affine{1, 0, 0, 1, -v[1], -v[2]};
+    } else if (name == "skewX") {
+      arguments({1});
+      m.c = std::tan(radians);
+    } else if (name == "skewY") {
+      arguments({1});
+      m.b = std::tan(radians);
+    } else {
+      scan.fail("unknown transform function '" + name + "'", begin);
+    }
+    result = result * m;
+  }
+  return result;
+}
+
+// The properties that decide whether a shape is filled.
+const std::set<std::string, std::less<>> drawing_properties{"fill", "fill-opacity", "visibility", "display", "opacity"};
+
+using Declarations = std::map<std::string, std::string, std::less<>>;
+
+// "name: value; ..." of a style attribute or a rule, the properties above only.
+Declarations parse_declarations(std::string_view text) {
+  Declarations out;
+  while (!text.empty()) {
+    const std::size_t end = std::min(text.find(';'), text.size());
+    const std::string_view declaration = text.substr(0, end);
+    text.remove_prefix(std::min(end + 1, text.size()));
+    const std::size_t colon = declaration.find(':');
+    if (colon == std::string_view::npos) continue;
+    const std::string_view name = trimmed(declaration.substr(0, colon));
+    std::string_view value = trimmed(declaration.substr(colon + 1));
+    if (const std::size_t bang = value.find("!important"); bang != std::string_view::npos)
+      value = trimmed(value.substr(0, bang));
+    if (drawing_properties.count(name)) out[std::string(name)] = std::string(value);
+  }
+  return out;
+}
+
+std::vector<std::string_view> words(std::string_view text) {
+  std::vector<std::string_view> out;
+  while (!(text = trimmed(text)).empty()) {
+    std::size_t end = 0;
+    while (end < text.size() && !is_space(text[end])) ++end;
+    out.push_back(text.substr(0, end));
+    text.remove_prefix(end);
+  }
+  return out;
+}
+
+// A compound selector without combinators: an element name or '*', then
+// classes and ids, as `path.frame#outer`.
+struct Selector {
+  std::string element;
+  std::vector<std::string> classes, ids;
+
+  bool matches(const pugi::xml_node& node) const {
+    if (!element.empty() && element != "*" && svg_name(node) != element) return false;
+    for (const std::string& id : ids)
+      if (id != node.attribute("id").value()) return false;
+    const std::vector<std::string_view> own = words(node.attribute("class").value());
+    return std::all_of(classes.begin(), classes.end(),
+                       [&](const std::string& c) { return std::find(own.begin(), own.end(), c) != own.end(); });
+  }
+  // CSS specificity: ids, then classes, then element names.
+  std::array<std::size_t, 3> specificity() const {
+    return {ids.size(), classes.size(), element.empty() || element == "*" ? 0u : 1u};
+  }
+};
+
+std::optional<Selector> parse_selector(std::string_view text) {
+  auto name = [&] {
+    std::size_t end = 0;
+    while (end < text.size() &&
+           (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '-' || text[end] == '_'))
+      ++end;
+    std::string out(text.substr(0, end));
+    text.remove_prefix(end);
+    return out;
+  };
+  Selector selector;
+  if (!text.empty() && text.front() == '*') {
+    selector.element = "*";
+    text.remove_prefix(1);
+  } else {
+    selector.element = name();
+  }
+  while (!text.empty()) {
+    const char kind = text.front();
+    text.remove_prefix(1);
+    const std::string n = name();
+    if (n.empty() || (kind != '.' && kind != '#')) return std::nullopt;
+    (kind == '.' ? selector.classes : selector.ids).push_back(n);
+  }
+  if (selector.element.empty() && selector.classes.empty() && selector.ids.empty()) return std::nullopt;
+  return selector;
+}
+
+struct Rule {
+  Selector selector;
+  Declarations declarations;
+};
+
+// Why the shapes inside an element are not drawn, or "" when they may be.
+struct Drawing {
+  Affine transform;
+  bool filled = true;  // fill is not none or transparent
+  bool fill_opacity_zero = false;
+  bool hidden = false;    // visibility: hidden
+  std::string not_drawn;  // display: none, opacity 0, inside <defs>
+  bool selected = false;  // inside the element that Svg_file_options::id names
+
+  std::string reason() const {
+    if (!not_drawn.empty()) return not_drawn;
+    if (!filled) return "fill none";
+    if (fill_opacity_zero) return "fill-opacity 0";
+    if (hidden) return "visibility hidden";
+    return "";
+  }
+};
+
+bool is_zero_opacity(std::string_view value) {
+  double number = 1;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), number);
+  return ec == std::errc() && number <= 0;  // "0", "0%", "0.0"
+}
+
+// One outline of a shape element, numbered in document order.
+struct Outline {
+  Polygon_2d points;
+  std::string element;  // <path id="heart"> on line 4
+  std::size_t subpath = 0, subpaths = 0;
+  std::string not_drawn;  // Drawing::reason, or "encloses no area"
+  bool selected = false;
+  double area = 0;
+};
+
+std::string format_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+std::string listing(const std::vector<Outline>& outlines, const std::vector<std::size_t>& numbers) {
+  std::string out;
+  for (std::size_t k = 0; k < numbers.size() && k < listed_outlines; ++k) {
+    const Outline& o = outlines[numbers[k]];
+    out += "\n  #" + std::to_string(numbers[k]) + " " + o.element;
+    if (o.subpaths > 1) out += ", subpath " + std::to_string(o.subpath + 1) + " of " + std::to_string(o.subpaths);
+    out += ": " + std::to_string(o.points.size()) + " vertices, area " + format_number(o.area);
+    if (!o.not_drawn.empty()) out += " (not drawn: " + o.not_drawn + ")";
+  }
+  if (numbers.size() > listed_outlines) out += "\n  and " + std::to_string(numbers.size() - listed_outlines) + " more";
+  return out;
+}
+
+class Document_reader {
+ public:
+  Document_reader(const std::string& text, const std::string& source, const Svg_file_options& options)
+      : text_(text), source_(source), options_(options) {
+    for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 1))
+      newlines_.push_back(at);
+  }
+
+  Polygon_2d read() {
+    pugi::xml_document document;
+    const pugi::xml_parse_result parsed =
+        document.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!parsed)
+      throw File_error(source_ + ":" + std::to_string(line_at(static_cast<std::size_t>(parsed.offset))) +
+                       ": not well-formed XML: " + parsed.description());
+    const pugi::xml_node root = document.document_element();
+    if (svg_name(root) != "svg") place(root).fail("the root element is <" + std::string(root.name()) + ">, not <svg>");
+    read_style_sheets(document);
+    walk(root, Drawing{}, 0);
+    return chosen();
+  }
+
+ private:
+  std::size_t line_at(std::size_t offset) const {
+    return 1 +
+           static_cast<std::size_t>(std::lower_bound(newlines_.begin(), newlines_.end(), offset) - newlines_.begin());
+  }
+  Place place(const pugi::xml_node& node) const {
+    const std::ptrdiff_t offset = node.offset_debug();
+    return {source_, offset < 0 ? 0 : line_at(static_cast<std::size_t>(offset))};
+  }
+
+  // The rules of every <style> sheet, found by an iterative traversal that
+  // also bounds the depth for the recursive walk. A rule whose selector the
+  // reader does not follow is refused if it sets a drawing property:
+  // ignoring it could draw what the document hides.
+  void read_style_sheets(pugi::xml_document& document) {
+    struct Styles : pugi::xml_tree_walker {
+      std::vector<pugi::xml_node> found;
+      bool too_deep = false;
+      bool for_each(pugi::xml_node& node) override {
+        if (depth() > static_cast<int>(max_svg_depth)) return !(too_deep = true);
+        if (node.type() == pugi::node_element && svg_name(node) == "style") found.push_back(node);
+        return true;
+      }
+    } styles;
+    document.traverse(styles);
+    if (styles.too_deep)
+      throw File_error(source_ + ": elements nested more than " + std::to_string(max_svg_depth) + " deep");
+    for (const pugi::xml_node& style : styles.found) read_style_sheet(style);
+  }
+
+  void read_style_sheet(const pugi::xml_node& style) {
+    std::string sheet;
+    for (const pugi::xml_node& child : style.children())
+      if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) sheet += child.value();
+    for (std::size_t open = sheet.find("/*"); open != std::string::npos; open = sheet.find("/*", open)) {
+      const std::size_t close = sheet.find("*/", open + 2);
+      sheet.erase(open, close == std::string::npos ? std::string::npos : close + 2 - open);
+    }
+    const Place where = place(style);
+    std::string_view rest = sheet;
+    while (!trimmed(rest).empty()) {
+      const std::size_t brace = rest.find('{');
+      if (brace == std::string_view::npos)
+        where.fail("<style>: expected '{' after \"" + std::string(trimmed(rest)) + "\"");
+      const std::string_view selectors = trimmed(rest.substr(0, brace));
+      std::size_t end = brace + 1;  // at the matching '}'
+      for (int depth = 1; end < rest.size(); ++end)
+        if ((depth += rest[end] == '{' ? 1 : rest[end] == '}' ? -1 : 0) == 0) break;
+      const std::string_view block = rest.substr(brace + 1, end - brace - 1);
+      rest.remove_prefix(std::min(end + 1, rest.size()));
+      if (!selectors.empty() && selectors.front() == '@') {
+        // Its rules may set anything; refused if they may set a drawing property.
+        for (const std::string& property : drawing_properties)
+          if (block.find(property) != std::string_view::npos)
+            where.fail("<style>: the at-rule \"" + std::string(selectors) + "\" may set " + property +
+                       ", and polyblend does not evaluate at-rules");
+        continue;
+      }
+      const Declarations declarations = parse_declarations(block);
+      if (declarations.empty()) continue;
+      const std::string sets = "\" sets " + declarations.begin()->first;
+      std::string_view list = selectors;
+      do {
+        const std::size_t comma = std::min(list.find(','), list.size());
+        const std::string_view one = trimmed(list.substr(0, comma));
+        list.remove_prefix(std::min(comma + 1, list.size()));
+        const std::optional<Selector> selector = parse_selector(one);
+        if (!selector)
+          where.fail("<style>: the selector \"" + std::string(one) + sets +
+                     ", and polyblend follows element, class, id and * selectors only");
+        rules_.push_back({*selector, declarations});
+      } while (!list.empty());
+    }
+  }
+
+  // The drawing properties of `node`: presentation attributes, then the
+  // sheets' rules by specificity and order, then the style attribute.
+  Declarations properties(const pugi::xml_node& node) const {
+    Declarations out;
+    std::map<std::string, std::array<std::size_t, 4>, std::less<>> rank;
+    auto set = [&](const Declarations& declarations, std::array<std::size_t, 4> r) {
+      for (const auto& [name, value] : declarations)
+        if (auto it = rank.find(name); it == rank.end() || it->second <= r) out[name] = value, rank[name] = r;
+    };
+    Declarations attributes;
+    for (const std::string& name : drawing_properties)
+      if (const pugi::xml_attribute a = node.attribute(name.c_str())) attributes[name] = trimmed(a.value());
+    set(attributes, {0, 0, 0, 0});
+    for (const Rule& rule : rules_)
+      if (rule.selector.matches(node)) {
+        const auto s = rule.selector.specificity();
+        set(rule.declarations, {1, s[0], s[1], s[2]});
+      }
+    set(parse_declarations(node.attribute("style").value()), {2, 0, 0, 0});
+    return out;
+  }
+
+  Drawing drawing_of(const pugi::xml_node& node, const Drawing& parent, std::size_t depth) const {
+    Drawing d = parent;
+    for (const auto& [name, value] : properties(node)) {
+      if (value == "inherit") continue;
+      if (name == "fill") d.filled = value != "none" && value != "transparent";
+      if (name == "fill-opacity") d.fill_opacity_zero = is_zero_opacity(value);
+      if (name == "visibility") d.hidden = value == "hidden" || value == "collapse";
+      if (name == "display" && value == "none" && d.not_drawn.empty()) d.not_drawn = "display none";
+      if (name == "opacity" && is_zero_opacity(value) && d.not_drawn.empty()) d.not_drawn = "opacity 0";
+    }
+    if (svg_name(node) == "svg" && depth > 0) {  // a nested viewport
+      if (node.attribute("viewBox")) place(node).fail("a nested <svg> with a viewBox, which polyblend does not map");
+      d.transform = d.transform * Affine{1, 0, 0, 1, length(node, "x"), length(node, "y")};
+    }
+    if (const pugi::xml_attribute t = node.attribute("transform"))
+      d.transform = d.transform * parse_transform(t.value(), place(node));
+    if (!options_.id.empty() && options_.id == node.attribute("id").value()) d.selected = found_id_ = true;
+    return d;
+  }
+
+  void walk(const pugi::xml_node& node, const Drawing& parent, std::size_t depth) {
+    const std::string_view name = svg_name(node);
+    static const std::set<std::string_view> containers{"svg", "g", "a"},
+        shapes{"path", "polygon", "polyline", "rect", "circle", "ellipse"},
+        templates{"defs", "symbol", "clipPath", "mask", "marker", "pattern"},
+        unread{"text", "image", "use", "foreignObject"};
+    const bool container = containers.count(name) || name == "switch";
+    if (!container && !shapes.count(name) && !templates.count(name) && !unread.count(name)) return;
+    Drawing d = drawing_of(node, parent, depth);
+    if (templates.count(name) && d.not_drawn.empty()) d.not_drawn = "inside <" + std::string(name) + ">";
+    if (shapes.count(name)) return add_outlines(node, name, d);
+    if (unread.count(name)) {
+      if (d.not_drawn.empty() && unread_.empty())
+        unread_ = place(node).prefix() + "<" + std::string(name) + "> is drawn, and polyblend reads outlines only";
+      return;
+    }
+    for (const pugi::xml_node& child : node.children())
+      if (child.type() == pugi::node_element && !svg_name(child).empty()) {
+        walk(child, d, depth + 1);
+        if (name == "switch") break;  // a switch draws its first child
+      }
+  }
+
+  // A length attribute in user units; px is the only unit polyblend maps.
+  double length(const pugi::xml_node& node, const char* attribute, double absent = 0) const {
+    const std::string_view text = trimmed(node.attribute(attribute).value());
+    if (text.empty() || text == "auto") return absent;
+    Scanner scan(text, place(node), attribute);
+    const double value = scan.required_number();
+    const std::string_view unit = trimmed(scan.rest());
+    if (!unit.empty() && unit != "px") scan.fail("the unit '" + std::string(unit) + "', where polyblend maps px only");
+    return value;
+  }
+
+  // The element as path data in its own coordinates ("" draws nothing).
+  std::string path_data(const pugi::xml_node& node, std::string_view name) const {
+    auto n = [](double v) { return format_double(v) + " "; };
+    if (name == "path") return std::string(trimmed(node.attribute("d").value()));
+    if (name == "polygon" || name == "polyline") {
+      Scanner scan(node.attribute("points").value(), place(node), "points");
+      std::string d;
+      for (std::size_t k = 0; !scan.at_end(); ++k) {
+        const double x = scan.required_number();
+        if (scan.at_end()) scan.fail("an x without its y");
+        d += (k == 0 ? "M " : "L ") + n(x) + n(scan.required_number());
+      }
+      return d.empty() ? d : d + "Z";
+    }
+    const bool rect = name == "rect";
+    const double x = length(node, rect ? "x" : "cx"), y = length(node, rect ? "y" : "cy");
+    double rx = length(node, name == "circle" ? "r" : "rx", -1), ry = length(node, name == "circle" ? "r" : "ry", -1);
+    if (rx < 0) rx = std::max(ry, 0.0);  // SVG's auto: the other radius
+    if (ry < 0) ry = rx;
+    auto arc = [&] { return "A " + n(rx) + n(ry) + "0 0 1 "; };
+    if (!rect)
+      return rx > 0 && ry > 0 ? "M " + n(x + rx) + n(y) + arc() + n(x - rx) + n(y) + arc() + n(x + rx) + n(y) + "Z"
+                              : "";
+    const double w = length(node, "width"), h = length(node, "height");
+    if (!(w > 0 && h > 0)) return "";
+    rx = std::min(rx, w / 2), ry = std::min(ry, h / 2);
+    if (!(rx > 0 && ry > 0)) return "M " + n(x) + n(y) + "H " + n(x + w) + "V " + n(y + h) + "H " + n(x) + "Z";
+    return "M " + n(x + rx) + n(y) + "H " + n(x + w - rx) + arc() + n(x + w) + n(y + ry) + "V " + n(y + h - ry) +
+           arc() + n(x + w - rx) + n(y + h) + "H " + n(x + rx) + arc() + n(x) + n(y + h - ry) + "V " + n(y + ry) +
+           arc() + n(x + rx) + n(y) + "Z";
+  }
+
+  void add_outlines(const pugi::xml_node& node, std::string_view name, const Drawing& d) {
+    const std::string data = path_data(node, name);
+    if (data.empty()) return;
+    const Place where = place(node);
+    const double stretch = d.transform.stretch();
+    const double tolerance = options_.tolerance > 0 && stretch > 0 && std::isfinite(stretch)
+                                 ? std::max(options_.tolerance / stretch, std::numeric_limits<double>::min())
+                                 : options_.tolerance;
+    std::vector<Polygon_2d> subpaths =
+        internal::path_outlines(data, tolerance, max_file_vertices - vertices_, where.name());
+    const std::string id = node.attribute("id").value();
+    const std::string element =
+        "<" + std::string(name) + (id.empty() ? "" : " id=\"" + id + "\"") + "> on line " + std::to_string(where.line);
+    for (std::size_t k = 0; k < subpaths.size(); ++k) {
+      Outline o{std::move(subpaths[k]), element, k, subpaths.size(), d.reason(), d.selected, 0};
+      for (Point_2d& p : o.points) {
+        p = d.transform(p);
+        if (options_.flip_y) p.y = 0.0 - p.y;  // not -p.y, which would turn 0 into -0
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+          where.fail("the transform takes the shape beyond the range of doubles");
+      }
+      o.points.erase(std::unique(o.points.begin(), o.points.end()), o.points.end());
+      while (o.points.size() > 1 && o.points.back() == o.points.front()) o.points.pop_back();
+      o.area = o.points.size() < 3 ? 0 : internal::absolute_area(o.points);
+      if (!(o.area > 0) && o.not_drawn.empty()) o.not_drawn = "encloses no area";
+      vertices_ += o.points.size();
+      outlines_.push_back(std::move(o));
+    }
+  }
+
+  [[noreturn]] void refuse(const std::string& reason, const std::vector<std::size_t>& numbers) const {
+    throw File_error(source_ + ": " + reason + listing(outlines_, numbers));
+  }
+
+  Polygon_2d one_of(const std::vector<std::size_t>& numbers, const std::string& what) {
+    if (numbers.empty()) throw File_error(source_ + ": " + what + " has no outline");
+    if (numbers.size() > 1)
+      refuse(what + " has " + std::to_string(numbers.size()) +
+                 " outlines, and polyblend reads one outline per shape; choose one as " + source_ + "#N:",
+             numbers);
+    Outline& o = outlines_[numbers.front()];
+    if (!(o.area > 0)) refuse("outline #" + std::to_string(numbers.front()) + " encloses no area:", numbers);
+    return std::move(o.points);
+  }
+
+  Polygon_2d chosen() {
+    std::vector<std::size_t> all(outlines_.size()), selected, drawn;
+    for (std::size_t k = 0; k < outlines_.size(); ++k) {
+      all[k] = k;
+      if (outlines_[k].selected) selected.push_back(k);
+      if (outlines_[k].not_drawn.empty()) drawn.push_back(k);
+    }
+    if (options_.outline) {
+      if (*options_.outline >= outlines_.size())
+        refuse("there is no outline #" + std::to_string(*options_.outline) + "; the outlines are:", all);
+      return one_of({*options_.outline}, "outline #" + std::to_string(*options_.outline));
+    }
+    if (!options_.id.empty()) {
+      if (!found_id_) throw File_error(source_ + ": no element has the id \"" + options_.id + "\"");
+      return one_of(selected, "the element \"" + options_.id + "\"");
+    }
+    if (outlines_.empty())
+      throw File_error(source_ + ": no shape (path, polygon, polyline, rect, circle, ellipse) has an outline");
+    const std::string choose = "; choose one as " + source_ + "#N or " + source_ + "#id:";
+    if (!unread_.empty()) throw File_error(unread_ + choose + listing(outlines_, all));
+    if (drawn.empty()) refuse("no outline is filled (strokes are not outlines)" + choose, all);
+    if (drawn.size() > 1)
+      refuse(std::to_string(drawn.size()) +
+                 " outlines are filled, and polyblend reads one outline per shape until it blends holes and parts" +
+                 choose,
+             drawn);
+    return std::move(outlines_[drawn.front()].points);
+  }
+
+  const std::string& text_;
+  const std::string& source_;
+  const Svg_file_options& options_;
+  std::vector<std::size_t> newlines_;
+  std::vector<Rule> rules_;
+  std::vector<Outline> outlines_;
+  std::size_t vertices_ = 0;
+  std::string unread_;
+  mutable bool found_id_ = false;
+};
+
+}  // namespace
+
+Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_file_options& options) {
+  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "Svg_file_options::tolerance must be finite and >= 0");
+  if (!options.id.empty() && options.outline)
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "Svg_file_options: choose an outline by id or by number, not both");
+  const std::string text = internal::read_text(in, source);
+  return Document_reader(text, source, options).read();
+}
+
+Polygon_2d read_svg_file(const std::string& path, const Svg_file_options& options) {
+  std::ifstream in = internal::open_for_reading(path);
+  return read_svg_document(in, path, options);
+}
+
+}  // namespace polyblend
