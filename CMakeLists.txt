@@ -75,6 +75,7 @@ add_library(polyblend_numeric
   src/io/wkt.cpp
   src/io/svg_path.cpp
   src/io/svg_document.cpp
+  src/io/cgal_polygon.cpp
   src/io/shape_file.cpp
   src/io/hierarchy_json.cpp
   src/io/blend_spec.cpp

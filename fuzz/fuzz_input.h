@@ -31,6 +31,7 @@ void turning_distance(const std::uint8_t* data, std::size_t size);
 void spec_blend(const std::uint8_t* data, std::size_t size);
 void svg_document(const std::uint8_t* data, std::size_t size);
 void view_request(const std::uint8_t* data, std::size_t size);
+void cgal_polygon(const std::uint8_t* data, std::size_t size);
 
 // The fuzzer's bytes read one at a time; zeros once they run out.
 class Byte_source {

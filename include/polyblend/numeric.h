@@ -24,6 +24,7 @@
 #include <polyblend/blend/Weight_field.h>
 // io: files in and out
 #include <polyblend/io/blend_spec.h>
+#include <polyblend/io/cgal_polygon.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/shape_file.h>

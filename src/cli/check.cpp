@@ -12,7 +12,7 @@ void add_check(CLI::App& app, int& exit_code) {
   auto inputs = std::make_shared<std::vector<std::string>>();
   CLI::App* sub =
       app.add_subcommand("check", "Check exactly that polygons are simple (exit 0 all simple, 1 not, 2 unreadable)");
-  sub->add_option("shapes", *inputs, "Polygons (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
+  sub->add_option("shapes", *inputs, "Polygons (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
       ->check(existing_shape_file);
   sub->callback([inputs, &exit_code] {

@@ -17,7 +17,8 @@ void add_distance(CLI::App& app, int& exit_code) {
   };
   auto cmd = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("distance", "Turning-function distance of two shapes (Arkin et al. 1991)");
-  sub->add_option("shapes", cmd->inputs, "Two shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
+  sub->add_option("shapes", cmd->inputs,
+                  "Two shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
       ->expected(2)
       ->check(existing_shape_file);

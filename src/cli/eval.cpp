@@ -177,8 +177,9 @@ void add_eval(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Eval_command>();
   CLI::App* sub = app.add_subcommand(
       "eval", "Quality of a morph through the shapes: linear against hierarchical, with and without repair");
-  sub->add_option("shapes", cmd->inputs,
-                  "Corresponding shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline), at least 2")
+  sub->add_option(
+         "shapes", cmd->inputs,
+         "Corresponding shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), at least 2")
       ->required()
       ->expected(2, -1)
       ->check(existing_shape_file);

@@ -46,9 +46,10 @@ struct Hierarchy_command {
 void add_hierarchy(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<Hierarchy_command>();
   CLI::App* sub = app.add_subcommand("hierarchy", "Build the compatible hierarchies of corresponding shapes");
-  sub->add_option("shapes", cmd->inputs,
-                  "Input shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline), all with the same "
-                  "vertex count")
+  sub->add_option(
+         "shapes", cmd->inputs,
+         "Input shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), all with the same "
+         "vertex count")
       ->required()
       ->check(existing_shape_file);
   sub->add_option("-o,--output", cmd->output, "Hierarchy JSON to write")->required();

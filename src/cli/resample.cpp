@@ -116,7 +116,7 @@ void add_resample(CLI::App& app, int& exit_code) {
       app.add_subcommand("resample", "Resample outlines by arc length into corresponding shapes of N vertices");
   sub->add_option(
          "shapes", cmd->inputs,
-         "Outlines (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline), the first one the reference")
+         "Outlines (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), the first one the reference")
       ->required()
       ->check(existing_shape_file);
   sub->add_option("-n,--vertices", cmd->n, "The vertex count of every output, at least 3")

@@ -18,7 +18,7 @@ void add_stats(CLI::App& app, int& exit_code) {
   CLI::App* sub =
       app.add_subcommand("stats", "Levels, triangles and inserted vertices for a set and each pair (paper Table 1)");
   sub->add_option("shapes", cmd->inputs,
-                  "Two or more shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
+                  "Two or more shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
       ->check(existing_shape_file);
   cmd->construction.add_to(sub);

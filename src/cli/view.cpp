@@ -65,7 +65,7 @@ void add_view(CLI::App& app, int& exit_code) {
   auto cmd = std::make_shared<View_command>();
   CLI::App* sub = app.add_subcommand("view", "Blend interactively in the browser: a page served on 127.0.0.1");
   sub->add_option("inputs", cmd->inputs,
-                  "A spec (.json) or the shapes (.poly, .wkt, .svg; icon.svg#id or icon.svg#N picks one outline)")
+                  "A spec (.json) or the shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline)")
       ->required()
       ->check(existing_shape_file);
   sub->add_option("--port", cmd->port, "The port on 127.0.0.1 (default: a free one)")->check(CLI::Range(0, 65535));

@@ -2,6 +2,7 @@
 
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/limits.h>
+#include <polyblend/io/cgal_polygon.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_document.h>
 #include <polyblend/io/wkt.h>
@@ -40,7 +41,8 @@ Polygon_2d read_shape_file(const std::string& path) {
   if (extension == ".svg") return read_svg_shape(name);
   if (extension == ".poly") return read_poly(path);
   if (extension == ".wkt") return read_wkt_polygon(path);
-  throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt or .svg)");
+  if (extension == ".dat") return read_cgal_polygon(path).outer;
+  throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt, .svg or .dat)");
 }
 
 std::vector<Polygon_2d> read_shape_files(const std::vector<std::string>& paths) {

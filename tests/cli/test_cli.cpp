@@ -298,7 +298,8 @@ TEST_F(Cli, ShapesAreReadByExtension) {
   const std::string wkt = write("square.wkt", "POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0))");
   const std::string svg = write("square.svg", "<svg><path d=\"M0 0 H2 V2 H0 Z\"/></svg>");
   const std::string poly = write("square.poly", "4\n0 0\n1 0\n1 1\n0 1\n");
-  const Outcome r = run("hierarchy " + wkt + " " + svg + " " + poly + " -o " + path("h.json"));
+  const std::string dat = write("square.dat", "4 0/1 0/1 3/1 0/1 3/1 3/1 0/1 3/1\n");
+  const Outcome r = run("hierarchy " + wkt + " " + svg + " " + poly + " " + dat + " -o " + path("h.json"));
   EXPECT_EQ(r.code, 0) << r.output;
   const Outcome bad = run("check " + write("bad.wkt", "POLYGON ((0 0, 1 x))"));
   EXPECT_EQ(bad.code, 2);

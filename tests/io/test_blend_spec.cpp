@@ -96,7 +96,7 @@ TEST(BlendSpec, ShapesMayBeWktOrSvg) {
   EXPECT_EQ(read_shape_file(read.shapes[2]), horse);
   std::ofstream(dir / "horse.txt") << "not a shape\n";
   spec["shapes"][2] = (dir / "horse.txt").string();
-  EXPECT_EQ(refusal(spec), "horse.txt: unknown shape format '.txt' (expected .poly, .wkt or .svg)");
+  EXPECT_EQ(refusal(spec), "horse.txt: unknown shape format '.txt' (expected .poly, .wkt, .svg or .dat)");
 }
 
 TEST(BlendSpec, ReadsAValidSpec) {

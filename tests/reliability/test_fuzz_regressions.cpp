@@ -49,3 +49,4 @@ TEST(Fuzz_regressions, TurningDistance) { replay("turning_distance", polyblend_f
 TEST(Fuzz_regressions, SvgDocument) { replay("svg_document", polyblend_fuzz::svg_document); }
 TEST(Fuzz_regressions, SpecBlend) { replay("spec_blend", polyblend_fuzz::spec_blend); }
 TEST(Fuzz_regressions, ViewRequest) { replay("view_request", polyblend_fuzz::view_request); }
+TEST(Fuzz_regressions, CgalPolygon) { replay("cgal_polygon", polyblend_fuzz::cgal_polygon); }

@@ -23,10 +23,10 @@ struct Shape_file_name {
 /// ends in ".svg"; any other name is a file name as it stands.
 Shape_file_name split_shape_file_name(const std::string& name);
 
-/// Reads one outline from a .poly, .wkt or .svg file (read_poly,
+/// Reads one outline from a .poly, .wkt, .svg or .dat file (read_poly,
 /// read_wkt_polygon, read_svg_file with the outline that the name's
-/// fragment picks). Throws File_error naming the file, for an unknown
-/// extension too.
+/// fragment picks, the outer boundary of read_cgal_polygon). Throws
+/// File_error naming the file, for an unknown extension too.
 Polygon_2d read_shape_file(const std::string& path);
 
 /// One outline per path (read_shape_file).
