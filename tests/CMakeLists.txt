@@ -54,12 +54,19 @@ polyblend_test(test_correspondence correspondence/test_correspondence.cpp)
 polyblend_test(test_morph morph/test_morph.cpp)
 polyblend_private_test(test_repair blend/test_repair.cpp)
 
-# Every public API item is documented and the pages have no broken references
-# (checked by the plain build; the sanitizers have nothing to say about it).
+# Every public API item is documented, the pages have no broken references,
+# and every link of the generated manual leads to a file and an anchor that
+# are there (checked by the plain build; the sanitizers have nothing to say
+# about it).
 if(TARGET doc AND NOT POLYBLEND_SANITIZE)
   add_test(NAME doc_has_no_warnings
     COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${POLYBLEND_DOXYFILE}
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DFAIL_ON_WARNINGS=ON -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
+  set_tests_properties(doc_has_no_warnings PROPERTIES FIXTURES_SETUP manual)
+  add_test(NAME doc_links_resolve
+    COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${CMAKE_CURRENT_BINARY_DIR}/doc/html
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_links.cmake)
+  set_tests_properties(doc_links_resolve PROPERTIES FIXTURES_REQUIRED manual)
 endif()
 
 # Every C++ snippet of the manual compiles (cmake/doc_snippets.cmake).

@@ -78,11 +78,12 @@ Exact_coordinate to_exact_coordinate(const FT& x) {
   }
 }
 
+// The coordinate in FT; `shape` and `vertex` say where it is for a refusal.
 template <class FT>
-FT from_exact_coordinate(const Exact_coordinate& c) {
+FT from_exact_coordinate(const Exact_coordinate& c, std::size_t shape, std::size_t vertex) {
   if (c.rational.empty()) return FT(c.value);
   if constexpr (std::is_floating_point<FT>::value) {
-    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+    throw Invalid_input(shape, vertex,
                         "coordinate " + c.rational + " is not a double; read the file with the exact kernel (epeck)");
   } else {
     using ET = std::decay_t<decltype(exact_value(std::declval<FT>()))>;
@@ -110,15 +111,19 @@ Hierarchy_document to_document(const Compatible_hierarchy_2<Traits>& hierarchy) 
 }
 
 /// The points of a document in a kernel's type. With an inexact-constructions
-/// kernel a rational coordinate is refused (Invalid_input).
+/// kernel a rational coordinate is refused (Invalid_input naming the shape
+/// and the vertex).
 template <class Traits>
 std::vector<std::vector<typename Traits::Point_2>> points_of(const Hierarchy_document& document) {
   using FT = typename Traits::FT;
   std::vector<std::vector<typename Traits::Point_2>> out;
-  for (const auto& shape : document.points) {
+  for (std::size_t s = 0; s < document.points.size(); ++s) {
     out.emplace_back();
-    for (const auto& xy : shape)
-      out.back().emplace_back(internal::from_exact_coordinate<FT>(xy[0]), internal::from_exact_coordinate<FT>(xy[1]));
+    for (std::size_t v = 0; v < document.points[s].size(); ++v) {
+      const auto& xy = document.points[s][v];
+      out.back().emplace_back(internal::from_exact_coordinate<FT>(xy[0], s, v),
+                              internal::from_exact_coordinate<FT>(xy[1], s, v));
+    }
   }
   return out;
 }

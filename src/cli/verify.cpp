@@ -19,7 +19,7 @@ struct Verify_command {
 
   template <class Traits>
   int run(const Hierarchy_document& doc) const {
-    const auto points = naming_files({hierarchy}, [&] { return points_of<Traits>(doc); });
+    const auto points = named_file(hierarchy, [&] { return points_of<Traits>(doc); });
     if (!inputs.empty()) {
       const std::string mismatch = input_mismatch(doc, inputs, read_shape_files(inputs));
       if (!mismatch.empty()) {

@@ -146,6 +146,15 @@ TEST_F(Cli, UnreadableHierarchyAndUsageErrorsGiveExitTwo) {
   EXPECT_TRUE(contains(unwritable.output, "cannot open the file for writing")) << unwritable.output;
 }
 
+TEST_F(Cli, ARationalHierarchyReadWithTheInexactKernelNamesTheFileAndTheVertex) {
+  ASSERT_EQ(run("hierarchy --kernel epeck " + bird + " " + donkey + " -o " + path("h.json")).code, 0);
+  const Outcome r = run("verify --kernel epick " + path("h.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "polyblend: error: " + path("h.json") + ": shape 0, vertex ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "is not a double; read the file with the exact kernel (epeck)")) << r.output;
+  EXPECT_EQ(run("verify " + path("h.json")).code, 0);  // the default kernel for such a file
+}
+
 TEST_F(Cli, VersionIsTheLibrarysVersion) {
   const Outcome r = run("--version");
   EXPECT_EQ(r.code, 0);

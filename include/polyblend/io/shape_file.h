@@ -45,6 +45,18 @@ auto naming_files(const std::vector<std::string>& paths, F&& f) -> decltype(f())
   }
 }
 
+/// Runs f, turning an Invalid_input into a File_error that names `path`
+/// before the shape and the vertex: for a file that holds every shape, as
+/// hierarchy JSON does.
+template <class F>
+auto named_file(const std::string& path, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Invalid_input& e) {
+    throw File_error(path + ": " + e.what());
+  }
+}
+
 }  // namespace polyblend
 
 #endif
