@@ -108,6 +108,7 @@ else()
 endif()
 polyblend_test(test_hostile_input reliability/test_hostile_input.cpp)
 polyblend_test(test_robustness reliability/test_robustness.cpp)
+polyblend_test(test_cancellation reliability/test_cancellation.cpp)
 
 # The long property run: built with the tests, run by hand (doc/reliability.md).
 add_executable(property_run reliability/property_run.cpp)

@@ -29,7 +29,7 @@ void add_distance(CLI::App& app, int& exit_code) {
       // The distance is defined for any closed polyline, but every command
       // takes the same shapes: simple polygons.
       for (std::size_t s = 0; s < shapes.size(); ++s) require_simple(shapes[s], s);
-      return turning_function_distance_details(shapes[0], shapes[1]);
+      return turning_function_distance_details(shapes[0], shapes[1], progress_bar("measuring"));
     });
     std::cout << format_double(r.distance) << '\n';
     if (cmd->details)

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "session.h"
 
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
   CLI::App app{"polyblend: blend many polygonal shapes through compatible hierarchies of triangles"};
   app.set_version_flag("--version", std::string("polyblend ") + polyblend::version());
   app.require_subcommand(1);
+  app.fallthrough();  // --quiet after the command's name too
+  cli::add_quiet_flag(app);
   int exit_code = cli::success;
   cli::add_commands(app, exit_code);
   try {

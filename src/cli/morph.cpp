@@ -19,23 +19,6 @@ namespace polyblend::cli {
 
 namespace {
 
-// A terminal progress bar; silent when standard error is not a terminal.
-class Progress_bar {
- public:
-  explicit Progress_bar(std::size_t total) : total_(total), shown_(isatty(STDERR_FILENO)) {}
-  void step(std::size_t done) const {
-    if (!shown_) return;
-    const int width = 40, filled = static_cast<int>(width * done / std::max<std::size_t>(total_, 1));
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu frames", std::string(filled, '#').c_str(),
-                 std::string(width - filled, ' ').c_str(), done, total_);
-    if (done == total_) std::fputc('\n', stderr);
-  }
-
- private:
-  std::size_t total_;
-  bool shown_;
-};
-
 // The file names of numbered frames, "frames/%04d.png": the pattern has
 // exactly one field %d, with an optional zero flag and a width of one or
 // two digits, and "%%" for a percent sign. It is the user's text, so it is
@@ -118,12 +101,12 @@ struct Morph_command {
     for (const Output_file& picture : pictures.outputs()) outputs.push_back(picture);
     refuse_overwriting(outputs, spec_inputs(spec_path, session));
     std::vector<Polygon_2d> all;
-    const Progress_bar bar(count);
+    const Progress bar = progress_bar("frames");
     bool all_simple = true;
     for (std::size_t k = 0; k < count; ++k) {
       all.push_back(session.frame(static_cast<double>(k) / static_cast<double>(count - 1)));
       all_simple &= report_repair(session.repair_report(), "frame " + std::to_string(k));
-      bar.step(k + 1);
+      if (bar) bar(k + 1, count);
     }
     std::vector<Polygon_2d> view = session.shapes();
     view.insert(view.end(), all.begin(), all.end());

@@ -1,17 +1,42 @@
 #include "session.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 
 namespace polyblend::cli {
 
-std::function<void(std::size_t, std::size_t)> progress_display(const char* what) {
-  if (!isatty(STDERR_FILENO)) return {};
+namespace {
+
+bool quiet = false;
+
+}  // namespace
+
+bool progress_shown() { return !quiet && isatty(STDERR_FILENO); }
+
+void add_quiet_flag(CLI::App& app) {
+  app.add_flag("-q,--quiet", quiet, "Show no progress on standard error (errors and notes still show)");
+}
+
+Progress progress_display(const char* what) {
+  if (!progress_shown()) return {};
   return [what](std::size_t alive, std::size_t input) {
     std::fprintf(stderr, "\r%s: %zu of %zu vertices left   ", what, alive, input);
     if (alive <= 3) std::fputc('\n', stderr);
+    return true;
+  };
+}
+
+Progress progress_bar(const char* what) {
+  if (!progress_shown()) return {};
+  return [what](std::size_t done, std::size_t total) {
+    const std::size_t width = 40, filled = width * std::min(done, total) / std::max<std::size_t>(total, 1);
+    std::fprintf(stderr, "\r%s [%s%s] %zu/%zu", what, std::string(filled, '#').c_str(),
+                 std::string(width - filled, ' ').c_str(), done, total);
+    if (done >= total) std::fputc('\n', stderr);
+    return true;
   };
 }
 

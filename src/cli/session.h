@@ -20,8 +20,18 @@
 
 namespace polyblend::cli {
 
-/// A one-line progress display on a terminal; none otherwise.
-std::function<void(std::size_t, std::size_t)> progress_display(const char* what);
+/// Whether progress shows: standard error is a terminal and --quiet was not
+/// given.
+bool progress_shown();
+/// Adds -q,--quiet to the application, for every command.
+void add_quiet_flag(CLI::App& app);
+
+/// A construction's progress on one line, "what: N of M vertices left" (the
+/// alive and the input count), when progress_shown(); none otherwise.
+Progress progress_display(const char* what);
+/// A bar of `done` of `total` steps named `what`, when progress_shown();
+/// none otherwise. The line ends when done reaches total.
+Progress progress_bar(const char* what);
 
 /// The construction settings shared by every command that builds hierarchies.
 struct Construction_flags {

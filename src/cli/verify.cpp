@@ -27,7 +27,9 @@ struct Verify_command {
         return failure;
       }
     }
-    const Verification_result result = verify_hierarchy<Traits>(doc.topology, points);
+    Verification_options options;
+    options.progress = progress_bar("verifying");
+    const Verification_result result = verify_hierarchy<Traits>(doc.topology, points, options);
     if (!result) {
       std::cout << hierarchy << ": invalid: " << result.message() << '\n';
       return failure;

@@ -13,6 +13,8 @@ namespace {
 
 constexpr double two_pi = 2.0 * pi;
 constexpr double infinity = std::numeric_limits<double>::infinity();
+// The sweep reports the share of the shifts [0, 1) it has passed in these units.
+constexpr std::size_t shift_steps = 1000;
 constexpr std::size_t no_shape = Invalid_input::npos;
 
 // ---------------------------------------------------------------------------
@@ -396,7 +398,8 @@ std::size_t target_block_size(std::size_t list_count) {
 // target. Shifts that coincide at double resolution cannot be split, and only
 // they can exceed the limit. Shifts of 1 and above stand for 0, where the
 // sweep starts.
-void sweep_in_blocks(Event_lists& lists, std::size_t event_count, std::size_t target, Shift_sweep& sweep) {
+void sweep_in_blocks(Event_lists& lists, std::size_t event_count, std::size_t target, Shift_sweep& sweep,
+                     const Progress& progress) {
   const std::size_t limit = 4 * target;
   std::vector<Event> events;
   Event_sorter sorter;
@@ -412,6 +415,7 @@ void sweep_in_blocks(Event_lists& lists, std::size_t event_count, std::size_t ta
     }
     if (!events.empty()) sorter.sort(events, begin, end);
     sweep.pass(events);
+    internal::report(progress, static_cast<std::size_t>(end * shift_steps), shift_steps);
     if (events.size() < target / 2) width *= 2.0;
     if (events.size() > 2 * target) width *= 0.5;
     events.clear();
@@ -420,12 +424,13 @@ void sweep_in_blocks(Event_lists& lists, std::size_t event_count, std::size_t ta
 }
 
 // The critical shift that minimises the incrementally computed objective.
-double best_critical_shift(const Turning_function& P, const Turning_function& Q) {
+double best_critical_shift(const Turning_function& P, const Turning_function& Q, const Progress& progress) {
   const std::vector<double> d = jumps(P);
   const std::vector<double> e = jumps(Q);
   Event_lists lists(P, Q, d, e);
   Shift_sweep sweep(moments_at(P, Q, 0.0).mean, initial_slope(P, Q, d));
-  sweep_in_blocks(lists, P.breakpoints.size() * Q.breakpoints.size(), target_block_size(Q.breakpoints.size()), sweep);
+  sweep_in_blocks(lists, P.breakpoints.size() * Q.breakpoints.size(), target_block_size(Q.breakpoints.size()), sweep,
+                  progress);
   return sweep.best_shift();
 }
 
@@ -440,13 +445,15 @@ double opposite_shift(double t) {
 
 Turning_function turning_function(const Polygon_2d& polygon) { return checked_turning_function(polygon, no_shape); }
 
-Turning_distance_result turning_function_distance_details(const Polygon_2d& P, const Polygon_2d& Q) {
+Turning_distance_result turning_function_distance_details(const Polygon_2d& P, const Polygon_2d& Q,
+                                                          const Progress& progress) {
   const Turning_function fP = checked_turning_function(P, 0);
   const Turning_function fQ = checked_turning_function(Q, 1);
   // The sweep keeps one list per breakpoint of its second argument: give it
   // the smaller function.
-  const double t = fQ.breakpoints.size() <= fP.breakpoints.size() ? best_critical_shift(fP, fQ)
-                                                                  : opposite_shift(best_critical_shift(fQ, fP));
+  const double t = fQ.breakpoints.size() <= fP.breakpoints.size()
+                       ? best_critical_shift(fP, fQ, progress)
+                       : opposite_shift(best_critical_shift(fQ, fP, progress));
   return result_at(fP, fQ, t);
 }
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -153,6 +154,30 @@ TEST_F(Cli, ARationalHierarchyReadWithTheInexactKernelNamesTheFileAndTheVertex) 
   EXPECT_TRUE(contains(r.output, "polyblend: error: " + path("h.json") + ": shape 0, vertex ")) << r.output;
   EXPECT_TRUE(contains(r.output, "is not a double; read the file with the exact kernel (epeck)")) << r.output;
   EXPECT_EQ(run("verify " + path("h.json")).code, 0);  // the default kernel for such a file
+}
+
+TEST_F(Cli, ProgressShowsOnATerminalUnlessQuiet) {
+  if (std::system("command -v script > /dev/null") != 0) GTEST_SKIP() << "no script(1) to give a terminal";
+  ASSERT_EQ(run("hierarchy " + bird + " " + donkey + " -o " + path("h.json")).code, 0);
+  // script(1) runs the command on a pseudo-terminal and copies what it shows.
+  auto on_terminal = [](const std::string& arguments) {
+    const std::string command = "script -qec '" + std::string(POLYBLEND_CLI) + " " + arguments + "' /dev/null";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string shown;
+    char buffer[4096];
+    while (std::size_t got = std::fread(buffer, 1, sizeof buffer, pipe)) shown.append(buffer, got);
+    pclose(pipe);
+    return shown;
+  };
+  EXPECT_TRUE(contains(on_terminal("verify " + path("h.json")), "verifying ["))
+      << on_terminal("verify " + path("h.json"));
+  EXPECT_TRUE(contains(on_terminal("distance " + bird + " " + donkey), "measuring ["));
+  for (const std::string& quiet : {"-q verify " + path("h.json"), "verify --quiet " + path("h.json")}) {
+    const std::string shown = on_terminal(quiet);
+    EXPECT_TRUE(contains(shown, "valid")) << shown;
+    EXPECT_FALSE(contains(shown, "verifying")) << shown;
+  }
+  EXPECT_FALSE(contains(run("verify " + path("h.json")).output, "verifying"));  // not a terminal
 }
 
 TEST_F(Cli, VersionIsTheLibrarysVersion) {

@@ -12,6 +12,7 @@
 
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/base/Progress.h>
 
 #include <vector>
 
@@ -81,8 +82,11 @@ struct Turning_distance_result {
 /// scratch. `O(m n log(m n))` time for polygons with m and n vertices, memory
 /// `O(m + n)` plus one block of events (see the limits in the documentation).
 /// Throws Invalid_input for a polygon that `turning_function` refuses, with
-/// shape 0 for `P` and shape 1 for `Q`.
-Turning_distance_result turning_function_distance_details(const Polygon_2d& P, const Polygon_2d& Q);
+/// shape 0 for `P` and shape 1 for `Q`. `progress`, if set, is told the
+/// thousandths of the shifts swept of 1000, after each block of them;
+/// returning false cancels the computation (Cancelled).
+Turning_distance_result turning_function_distance_details(const Polygon_2d& P, const Polygon_2d& Q,
+                                                          const Progress& progress = {});
 
 /// The turning-function distance between `P` and `Q`:
 /// `turning_function_distance_details(P, Q).distance`. Symmetric in P and Q.

@@ -7,6 +7,7 @@
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/base/Progress.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_traits_2.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -86,8 +87,9 @@ struct Compatible_hierarchy_options {
   /// Called at every step of the size restriction with the per-shape
   /// thresholds l_s in force (diagnostics).
   std::function<void(const std::vector<double>& thresholds)> size_thresholds_observer;
-  /// Called now and then with the number of alive vertices (progress output).
-  std::function<void(std::size_t alive, std::size_t input)> progress;
+  /// Told the alive and the input vertex count every 1024 removals and at
+  /// the end; returning false cancels the construction (Cancelled).
+  Progress progress;
 };
 
 /// What the construction did, beyond the topology.

@@ -21,6 +21,10 @@ struct Verification_options {
   /// it, evenly spaced levels (always level 0 and the root) are checked. The
   /// primary check, exact local tests on every event, is always complete.
   std::size_t second_opinion_budget = 20'000'000;
+  /// Told the steps done of all: one per event replayed, then one per level
+  /// polygon of the second opinion, every 256 steps and at the end;
+  /// returning false cancels the verification (Cancelled).
+  Progress progress;
 };
 
 /// The verdict: valid, or the first violation with where it happened.

@@ -62,9 +62,9 @@ class Hierarchy_builder {
     std::size_t steps = 0;
     while (state_.ring().size() > 3) {
       step();
-      if (options_.progress && (++steps & 1023) == 0) options_.progress(state_.ring().size(), input_count_);
+      if ((++steps & 1023) == 0) report(options_.progress, state_.ring().size(), input_count_);
     }
-    if (options_.progress) options_.progress(state_.ring().size(), input_count_);
+    report(options_.progress, state_.ring().size(), input_count_);
   }
 
   std::vector<Hierarchy_event> take_events() { return std::move(events_); }

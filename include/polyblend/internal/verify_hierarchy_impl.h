@@ -24,6 +24,9 @@ class Hierarchy_verifier {
 
   Verification_result run() {
     result_.level_count = topology_.level_count();
+    stride_ = second_opinion_stride();
+    const int levels = topology_.level_count();
+    steps_ = topology_.events().size() + static_cast<std::size_t>(levels / stride_ + 1 + (levels % stride_ != 0));
     check_sizes() && check_input() && check_topology() && replay_events() && second_opinion();
     return result_;
   }
@@ -111,6 +114,7 @@ class Hierarchy_verifier {
     Exact_state<Traits> state(std::move(input), traits_);
     const auto& events = topology_.events();
     for (std::size_t i = 0; i < events.size(); ++i) {
+      if (i % 256 == 0) step(i);
       const Hierarchy_event& e = events[i];
       if (e.kind == Hierarchy_event::Kind::insert) {
         std::vector<Point_2> at;
@@ -136,8 +140,11 @@ class Hierarchy_verifier {
     return true;
   }
 
-  // Every level's polygon by CGAL's own test, as far as the budget allows.
-  bool second_opinion() {
+  void step(std::size_t done) const { report(options_.progress, done, steps_); }
+
+  // 1 when the second opinion can check every level within its budget, else
+  // the spacing of the levels it checks.
+  int second_opinion_stride() const {
     const auto& events = topology_.events();
     const int levels = topology_.level_count();
     std::vector<std::size_t> size_at(levels + 1, 0);
@@ -154,7 +161,13 @@ class Hierarchy_verifier {
     const std::size_t stride = total <= options_.second_opinion_budget
                                    ? 1
                                    : total / std::max<std::size_t>(options_.second_opinion_budget, 1) + 1;
+    return static_cast<int>(std::min<std::size_t>(stride, static_cast<std::size_t>(levels) + 1));
+  }
 
+  // Every level's polygon by CGAL's own test, as far as the budget allows.
+  bool second_opinion() {
+    const auto& events = topology_.events();
+    const int levels = topology_.level_count();
     Alive_ring ring(topology_.input_vertex_count());
     std::size_t k = 0;
     for (int level = 0; level <= levels; ++level) {
@@ -164,7 +177,8 @@ class Hierarchy_verifier {
         else
           ring.erase(events[k].vertex);
       }
-      if (level % stride != 0 && level != levels) continue;
+      if (level % stride_ != 0 && level != levels) continue;
+      step(events.size() + static_cast<std::size_t>(result_.levels_checked_independently));
       ++result_.levels_checked_independently;
       const std::vector<Vertex_id> ids = ring.sequence();
       for (std::size_t s = 0; s < points_.size(); ++s) {
@@ -176,6 +190,7 @@ class Hierarchy_verifier {
           return fail("the polygon of level " + std::to_string(level) + " has lost its orientation", s);
       }
     }
+    step(steps_);
     return true;
   }
 
@@ -185,6 +200,8 @@ class Hierarchy_verifier {
   Traits traits_;
   std::vector<CGAL::Orientation> orientations_;
   Verification_result result_;
+  int stride_ = 1;
+  std::size_t steps_ = 0;  // events, then the levels of the second opinion
 };
 
 }  // namespace internal
