@@ -196,9 +196,14 @@ endforeach()
 # Shared libraries carry the version in their names; the ABI may change with
 # every minor version while the major is 0.
 # Each finds the others beside it wherever the prefix is.
+# A shared library exports its public API only (cmake/exports.map).
 foreach(target polyblend_numeric polyblend polyblend_pictures)
   set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} INSTALL_RPATH "$ORIGIN")
+  if(BUILD_SHARED_LIBS)
+    target_link_options(${target} PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/exports.map")
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/exports.map)
+  endif()
 endforeach()
 # The installed command finds the installed shared libraries beside it.
 set_target_properties(polyblend_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

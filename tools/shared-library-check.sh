@@ -3,7 +3,7 @@
 # prefix and used from there: each shared library's soname carries the
 # version, the installed command finds them beside it (its RPATH), and the
 # installed-package consumer (tests/consumer) builds, links them and runs,
-# its plugin too. Usage: tools/shared-library-check.sh [BUILD_DIR]
+# its plugin too; and each library exports its public namespace only. Usage: tools/shared-library-check.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-shared}
@@ -24,6 +24,16 @@ for name in polyblend polyblend_numeric polyblend_pictures; do
     exit 1
   fi
 done
+# Each exports namespace polyblend only (cmake/exports.map): no CGAL, Boost,
+# pugixml or standard library instantiation leaks into its users' links.
+for name in polyblend polyblend_numeric polyblend_pictures; do
+  leaked=$(nm -DC --defined-only "$libdir/lib$name.so" | cut -d' ' -f3- | grep -v -e '^polyblend::' -e ' for polyblend::' || true)
+  if [ -n "$leaked" ]; then
+    echo "shared-library check: lib$name.so exports symbols outside namespace polyblend:" >&2
+    echo "$leaked" | head -5 >&2
+    exit 1
+  fi
+done
 # The installed command resolves its libraries in the prefix, with no help.
 loaded=$(env -u LD_LIBRARY_PATH ldd "$prefix/bin/polyblend" | sed -n "s/.*libpolyblend.so.$abi => \([^ ]*\).*/\1/p")
 if [ -z "$loaded" ] || [ "$(realpath "$loaded")" != "$(realpath "$libdir/libpolyblend.so.$abi")" ]; then
@@ -36,4 +46,4 @@ cmake -S tests/consumer -B "$build/consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMA
 cmake --build "$build/consumer" > /dev/null
 "$build/consumer/consumer"
 "$build/consumer/plugin_user"
-echo "shared-library check: sonames lib*.so.$abi, installed command and consumer ok, $(( $(date +%s) - start )) s"
+echo "shared-library check: sonames lib*.so.$abi, exports, installed command and consumer ok, $(( $(date +%s) - start )) s"

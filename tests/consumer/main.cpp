@@ -1,5 +1,7 @@
 // Builds, verifies and blends the hierarchies of two squares through the
-// installed package; exits 0 when all of it works.
+// installed package, with the inexact and the exact kernel (whose numbers
+// the consumer makes and the library computes with); exits 0 when all of it
+// works.
 #include <polyblend/polyblend.h>
 
 #include <cmath>
@@ -20,6 +22,15 @@ int main() {
   const polyblend::Polygon_2d blended = polyblend::blend(polyblend::make_numeric_hierarchy(hierarchy), {1, 0});
   for (std::size_t i = 0; i < blended.size(); ++i)
     if (std::abs(blended[i].x - shapes[0][i].x()) > 1e-9 || std::abs(blended[i].y - shapes[0][i].y()) > 1e-9) return 1;
-  std::cout << "consumer: " << hierarchy.topology().triangles().size() << " triangles, blend ok\n";
+  using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+  std::vector<std::vector<Exact::Point_2>> exact_shapes;
+  for (const auto& shape : shapes) {
+    exact_shapes.emplace_back();
+    for (const Point& p : shape) exact_shapes.back().emplace_back(Exact::FT(p.x()) / 3, Exact::FT(p.y()) / 3);
+  }
+  const polyblend::Compatible_hierarchy_2<polyblend::Epeck_hierarchy_traits> exact(exact_shapes);
+  if (!polyblend::verify_hierarchy(exact)) return 1;
+  std::cout << "consumer: " << hierarchy.topology().triangles().size() << " triangles, blend ok; exact kernel "
+            << exact.topology().triangles().size() << " triangles\n";
   return 0;
 }
