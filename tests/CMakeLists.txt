@@ -39,6 +39,7 @@ if(NOT POLYBLEND_SANITIZE)
   add_test(NAME installed_package_consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(installed_package_consumer PROPERTIES FIXTURES_SETUP installed_package)
   # A consumer that only blends hierarchy files needs no CGAL, GMP or Cairo.
   add_test(NAME installed_numeric_consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer_numeric
@@ -69,15 +70,20 @@ if(TARGET doc AND NOT POLYBLEND_SANITIZE)
   set_tests_properties(doc_links_resolve PROPERTIES FIXTURES_REQUIRED manual)
 endif()
 
-# Every C++ snippet of the manual compiles (cmake/doc_snippets.cmake).
+# Every C++ snippet of the manual compiles against the installed package
+# (cmake/doc_snippets.cmake extracts them; tests/doc_snippets builds them
+# in the prefix that installed_package_consumer installs).
 include(${PROJECT_SOURCE_DIR}/cmake/doc_snippets.cmake)
 file(GLOB doc_pages ${PROJECT_SOURCE_DIR}/doc/*.md)
 polyblend_doc_snippets(OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/doc_snippets
   PAGES ${PROJECT_SOURCE_DIR}/README.md ${doc_pages} SOURCES doc_snippet_sources)
-add_library(doc_snippets OBJECT EXCLUDE_FROM_ALL ${doc_snippet_sources})
-target_link_libraries(doc_snippets PRIVATE polyblend::polyblend polyblend::pictures)
-add_test(NAME doc_snippets_compile
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)
+if(NOT POLYBLEND_SANITIZE)
+  add_test(NAME doc_snippets_compile
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/doc_snippets_build
+            -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/doc_snippets -DSNIPPET_DIR=${CMAKE_CURRENT_BINARY_DIR}/doc_snippets
+            -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_snippets/run.cmake)
+  set_tests_properties(doc_snippets_compile PROPERTIES FIXTURES_REQUIRED installed_package)
+endif()
 
 # Every C++ file is laid out as .clang-format says.
 find_program(POLYBLEND_CLANG_FORMAT NAMES clang-format-14 clang-format)
