@@ -1,4 +1,4 @@
-add_executable(polyblend_bench bench_main.cpp bench_blend.cpp bench_construction.cpp bench_turning_function.cpp bench_weights.cpp)
+add_executable(polyblend_bench bench_main.cpp bench_blend.cpp bench_construction.cpp bench_pipeline.cpp bench_turning_function.cpp bench_weights.cpp)
 target_link_libraries(polyblend_bench PRIVATE polyblend::polyblend benchmark::benchmark)
 target_compile_definitions(polyblend_bench PRIVATE POLYBLEND_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 

@@ -81,11 +81,32 @@ void BM_construct_scaling(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(shapes.front().size());
 }
 
+// The same construction as a user runs it: d_max computed inside, on the
+// resampled copies of d_max_resample_size points.
+void BM_construct_scaling_with_dmax(benchmark::State& state) {
+  const std::vector<Points>& shapes = country_set(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    polyblend::Compatible_hierarchy_2<> h(shapes);
+    benchmark::DoNotOptimize(h.topology().triangles().data());
+  }
+  state.counters["vertices"] = static_cast<double>(shapes.front().size());
+}
+
 }  // namespace
 
 BENCHMARK(BM_reduce_polygon_polyblend)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_reduce_polygon_cgal)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_construct_scaling)
+    ->Arg(2000)
+    ->Arg(5000)
+    ->Arg(20000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_construct_scaling_with_dmax)
     ->Arg(2000)
     ->Arg(5000)
     ->Arg(20000)

@@ -21,17 +21,25 @@ void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void morph_frame(benchmark::State&, const Numeric_hierarchy&);
 void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
 void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+void d_max(benchmark::State&, const std::vector<std::string>& files);
+void construct_given_d_max(benchmark::State&, const std::vector<std::string>& files);
+void verify(benchmark::State&, const std::vector<std::string>& files);
+void cli_hierarchy(benchmark::State&, const std::vector<std::string>& files);
 
 namespace {
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Shapes = std::vector<std::vector<Epick::Point_2>>;
 
-Shapes load_set(const std::filesystem::path& dir) {
+std::vector<std::string> set_files(const std::filesystem::path& dir) {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().extension() == ".poly") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+Shapes load_set(const std::vector<std::string>& files) {
   Shapes shapes;
   for (const std::string& file : files) {
     shapes.emplace_back();
@@ -54,13 +62,16 @@ void construct(benchmark::State& state, const Shapes& shapes, bool size_restrict
 void register_corpus_benchmarks() {
   static std::vector<std::unique_ptr<Numeric_hierarchy>> hierarchies;
   static std::vector<std::unique_ptr<Shapes>> inputs;
+  static std::vector<std::unique_ptr<std::vector<std::string>>> file_lists;
   std::vector<std::filesystem::path> sets;
   for (const auto& entry : std::filesystem::directory_iterator(POLYBLEND_BENCH_DATA_DIR "/sets"))
     sets.push_back(entry.path());
   std::sort(sets.begin(), sets.end());
   for (const auto& dir : sets) {
     const std::string name = dir.filename().string();
-    inputs.push_back(std::make_unique<Shapes>(load_set(dir)));
+    file_lists.push_back(std::make_unique<std::vector<std::string>>(set_files(dir)));
+    const std::vector<std::string>& files = *file_lists.back();
+    inputs.push_back(std::make_unique<Shapes>(load_set(files)));
     const Shapes& shapes = *inputs.back();
     hierarchies.push_back(
         std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(Compatible_hierarchy_2<>(shapes))));
@@ -74,6 +85,14 @@ void register_corpus_benchmarks() {
     benchmark::RegisterBenchmark(("BM_construct/" + name).c_str(), construct, std::cref(shapes), true)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_construct_plain/" + name).c_str(), construct, std::cref(shapes), false)
+        ->Unit(benchmark::kMillisecond);
+    // Where users wait beyond the construction (bench_pipeline.cpp).
+    benchmark::RegisterBenchmark(("BM_dmax/" + name).c_str(), d_max, std::cref(files))->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_construct_given_dmax/" + name).c_str(), construct_given_d_max, std::cref(files))
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_verify/" + name).c_str(), verify, std::cref(files))
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_cli_hierarchy/" + name).c_str(), cli_hierarchy, std::cref(files))
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);

@@ -98,6 +98,22 @@ def main():
             lines.append(f"| {s} | {int(b['vertices'])} | {int(b['shapes'])} | {microseconds(b) / 1e3:.2f} | "
                          f"{microseconds(plain) / 1e3:.2f} |")
 
+    lines += ["", "## Where users wait", "",
+              "Per set: `BM_dmax` the largest turning-function distance alone, `BM_construct` the "
+              "construction with it, `BM_construct_given_dmax` the construction with d_max given, "
+              "`BM_verify` the exact verification of that hierarchy, `BM_cli_hierarchy` what "
+              "`polyblend hierarchy` does (read the files, validate, construct, write JSON), in memory:",
+              "", "| set | d_max (ms) | construct (ms) | d_max given (ms) | verify (ms) | verify / construct | "
+              "hierarchy command path (ms) |", "|---|---|---|---|---|---|---|"]
+    for name, b in sorted(results.items()):
+        if name.startswith("BM_dmax/"):
+            s = name.split("/", 1)[1]
+            ms = {k: microseconds(results[k + "/" + s]) / 1e3
+                  for k in ("BM_dmax", "BM_construct", "BM_construct_given_dmax", "BM_verify", "BM_cli_hierarchy")}
+            lines.append(f"| {s} | {ms['BM_dmax']:.2f} | {ms['BM_construct']:.2f} | "
+                         f"{ms['BM_construct_given_dmax']:.2f} | {ms['BM_verify']:.2f} | "
+                         f"{ms['BM_verify'] / ms['BM_construct']:.2f} | {ms['BM_cli_hierarchy']:.2f} |")
+
     reduce = {n.split("/")[0]: {} for n in results if n.startswith("BM_reduce_polygon_")}
     for n, b in results.items():
         if n.startswith("BM_reduce_polygon_"):
@@ -111,15 +127,19 @@ def main():
         ours, cgal = reduce["BM_reduce_polygon_polyblend"][n], reduce["BM_reduce_polygon_cgal"][n]
         lines.append(f"| {n} | {ours:.2f} | {cgal:.2f} | {ours / cgal:.2f} |")
 
-    scaling = sorted((int(n.split("/")[1]), microseconds(b)) for n, b in results.items()
-                     if n.startswith("BM_construct_scaling/") and n.endswith("_median"))
+    def medians(prefix):
+        return sorted((int(n.split("/")[1]), microseconds(b)) for n, b in results.items()
+                      if n.startswith(prefix + "/") and n.endswith("_median"))
+    scaling, with_dmax = medians("BM_construct_scaling"), dict(medians("BM_construct_scaling_with_dmax"))
     lines += ["", "## Construction against N", "",
               "`BM_construct_scaling`: Greece, Italy and Japan resampled to N corresponding vertices, the "
-              "size restriction on, d_max computed beforehand (its cost stops growing at 4000 points):", "",
-              "| N | time (ms) |", "|---|---|"]
-    lines += [f"| {n} | {t / 1e3:.1f} |" for n, t in scaling]
+              "size restriction on, d_max computed beforehand (its cost stops growing at 4000 points); "
+              "`BM_construct_scaling_with_dmax`: the same as a user runs it, d_max computed inside:", "",
+              "| N | d_max given (ms) | d_max included (ms) |", "|---|---|---|"]
+    lines += [f"| {n} | {t / 1e3:.1f} | {with_dmax.get(n, float('nan')) / 1e3:.1f} |" for n, t in scaling]
     if len(scaling) > 1:
-        lines += ["", f"Fitted exponent: time ~ N^{fitted_exponent(scaling):.2f}."]
+        lines += ["", f"Fitted exponents: time ~ N^{fitted_exponent(scaling):.2f} with d_max given, "
+                  f"N^{fitted_exponent(sorted(with_dmax.items())):.2f} with d_max included."]
 
     turning = sorted((int(n.split("/")[1]), microseconds(b)) for n, b in results.items()
                      if n.startswith("BM_turning_distance/"))
