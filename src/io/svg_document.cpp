@@ -29,6 +29,9 @@ namespace {
 
 // The outlines a refusal lists before it says how many more there are.
 constexpr std::size_t listed_outlines = 20;
+// The most elements a walk visits: through <use>, a small document can
+// draw an element many times over, nested.
+constexpr std::size_t max_visited_elements = 1'000'000;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
 
@@ -356,13 +359,17 @@ class Document_reader {
   void read_style_sheets(pugi::xml_document& document) {
     struct Styles : pugi::xml_tree_walker {
       std::vector<pugi::xml_node> found;
+      std::map<std::string, pugi::xml_node, std::less<>>& ids;
       bool too_deep = false;
+      explicit Styles(std::map<std::string, pugi::xml_node, std::less<>>& ids) : ids(ids) {}
       bool for_each(pugi::xml_node& node) override {
         if (depth() > static_cast<int>(max_svg_depth)) return !(too_deep = true);
-        if (node.type() == pugi::node_element && svg_name(node) == "style") found.push_back(node);
+        if (node.type() != pugi::node_element) return true;
+        if (svg_name(node) == "style") found.push_back(node);
+        if (const char* id = node.attribute("id").value(); *id) ids.emplace(id, node);  // the first of an id
         return true;
       }
-    } styles;
+    } styles(ids_);
     document.traverse(styles);
     if (styles.too_deep)
       throw File_error(source_ + ": elements nested more than " + std::to_string(max_svg_depth) + " deep");
@@ -460,11 +467,15 @@ class Document_reader {
     const std::string_view name = svg_name(node);
     static const std::set<std::string_view> containers{"svg", "g", "a"},
         shapes{"path", "polygon", "polyline", "rect", "circle", "ellipse"},
-        templates{"defs", "symbol", "clipPath", "mask", "marker", "pattern"},
-        unread{"text", "image", "use", "foreignObject"};
+        templates{"defs", "symbol", "clipPath", "mask", "marker", "pattern"}, unread{"text", "image", "foreignObject"};
     const bool container = containers.count(name) || name == "switch";
-    if (!container && !shapes.count(name) && !templates.count(name) && !unread.count(name)) return;
+    if (!container && !shapes.count(name) && !templates.count(name) && !unread.count(name) && name != "use") return;
+    if (depth > max_svg_depth) place(node).fail("elements nested more than " + std::to_string(max_svg_depth) + " deep");
+    if (++visited_ > max_visited_elements)
+      throw File_error(source_ + ": the document draws more than " + std::to_string(max_visited_elements) +
+                       " elements, counting each <use> of one");
     Drawing d = drawing_of(node, parent, depth);
+    if (name == "use") return walk_use(node, d, depth);
     if (templates.count(name) && d.not_drawn.empty()) d.not_drawn = "inside <" + std::string(name) + ">";
     if (shapes.count(name)) return add_outlines(node, name, d);
     if (unread.count(name)) {
@@ -477,6 +488,33 @@ class Document_reader {
         walk(child, d, depth + 1);
         if (name == "switch") break;  // a switch draws its first child
       }
+  }
+
+  // The element a <use> refers to, drawn where the use is: moved by its x
+  // and y after the use's own transform, and inheriting the use's
+  // properties rather than its own ancestors'.
+  void walk_use(const pugi::xml_node& use, Drawing d, std::size_t depth) {
+    const Place where = place(use);
+    std::string_view href = trimmed(use.attribute("href").value());
+    if (href.empty()) href = trimmed(use.attribute("xlink:href").value());
+    if (href.size() < 2 || href.front() != '#')
+      where.fail("<use> refers to \"" + std::string(href) + "\", not to an element of this document (#id)");
+    const auto target = ids_.find(href.substr(1));
+    if (target == ids_.end()) where.fail("<use> refers to " + std::string(href) + ", which no element has");
+    const pugi::xml_node element = target->second;
+    if (std::find(uses_.begin(), uses_.end(), element) != uses_.end())
+      where.fail("<use> refers to " + std::string(href) + ", which contains it");
+    d.transform = d.transform * Affine{1, 0, 0, 1, length(use, "x"), length(use, "y")};
+    uses_.push_back(element);
+    if (svg_name(element) != "symbol") {
+      walk(element, d, depth + 1);
+    } else {
+      if (element.attribute("viewBox")) where.fail("<use> of a <symbol> with a viewBox, which polyblend does not map");
+      const Drawing symbol = drawing_of(element, d, depth + 1);
+      for (const pugi::xml_node& child : element.children())
+        if (child.type() == pugi::node_element && !svg_name(child).empty()) walk(child, symbol, depth + 2);
+    }
+    uses_.pop_back();
   }
 
   // A length attribute in user units; px is the only unit polyblend maps.
@@ -604,6 +642,9 @@ class Document_reader {
   std::vector<Outline> outlines_;
   std::size_t vertices_ = 0;
   std::string unread_;
+  std::map<std::string, pugi::xml_node, std::less<>> ids_;
+  std::vector<pugi::xml_node> uses_;  // the elements that the <use>s being walked refer to
+  std::size_t visited_ = 0;
   mutable bool found_id_ = false;
 };
 

@@ -204,6 +204,53 @@ TEST(Svg_document, FlipsAfterTheTransforms) {
             (Polygon_2d{{0, -10}, {10, -10}, {10, -20}}));
 }
 
+TEST(Svg_document, AUseDrawsWhatItRefersToWhereItIs) {
+  const std::string triangle = "<path id=\"t\" d=\"M0 0 L10 0 L10 10 Z\"/>";
+  const Polygon_2d moved = path("M5 1 L15 1 L15 11 Z");
+  EXPECT_EQ(read(document("<defs>" + triangle + "</defs><use href=\"#t\" x=\"5\" y=\"1\"/>")), moved);
+  EXPECT_EQ(read(document("<defs>" + triangle +
+                          "</defs><use xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+                          "xlink:href=\"#t\" transform=\"translate(5 1)\"/>")),
+            moved);
+  // A symbol without a viewBox is drawn in the use's coordinates; the use's
+  // fill, not the template's surroundings, is inherited.
+  EXPECT_EQ(read(document("<defs fill=\"none\"><symbol id=\"s\">" + triangle +
+                          "</symbol></defs><use href=\"#s\" x=\"5\" y=\"1\"/>")),
+            moved);
+  EXPECT_NE(
+      refusal(document("<defs>" + triangle + "</defs><use href=\"#t\" fill=\"none\"/>")).find("no outline is filled"),
+      std::string::npos);
+  // Drawn twice (as itself and through the use), the outline is two.
+  EXPECT_NE(refusal(document(triangle + "<use href=\"#t\" x=\"20\"/>")).find("2 outlines are filled"),
+            std::string::npos);
+}
+
+TEST(Svg_document, UsesThatCannotBeDrawnAreRefused) {
+  EXPECT_EQ(refusal(document("<use href=\"#nothing\"/>")), "d.svg:2: <use> refers to #nothing, which no element has");
+  EXPECT_EQ(refusal(document("<use href=\"other.svg#a\"/>")),
+            "d.svg:2: <use> refers to \"other.svg#a\", not to an element of this document (#id)");
+  EXPECT_EQ(refusal(document("<g id=\"a\"><path d=\"M0 0 H5 V5 Z\"/><use href=\"#a\"/></g>")),
+            "d.svg:2: <use> refers to #a, which contains it");
+  EXPECT_EQ(refusal(document("<symbol id=\"s\" viewBox=\"0 0 1 1\"><path d=\"M0 0 H5 V5 Z\"/></symbol>"
+                             "<use href=\"#s\"/>")),
+            "d.svg:2: <use> of a <symbol> with a viewBox, which polyblend does not map");
+  // Ten uses of the level below at each level: 10^6 drawings of a path pass
+  // the vertex cap, 10^7 of an empty group the cap on visited elements.
+  auto expansion = [](const std::string& bottom, int levels) {
+    std::string nested = "<defs><g id=\"g0\">" + bottom + "</g>";
+    for (int level = 1; level <= levels; ++level) {
+      nested += "<g id=\"g" + std::to_string(level) + "\">";
+      for (int k = 0; k < 10; ++k) nested += "<use href=\"#g" + std::to_string(level - 1) + "\"/>";
+      nested += "</g>";
+    }
+    return document(nested + "</defs><use href=\"#g" + std::to_string(levels) + "\"/>");
+  };
+  EXPECT_NE(refusal(expansion("<path d=\"M0 0 H5 V5 Z\"/>", 6)).find("the most polyblend reads of a shape"),
+            std::string::npos);
+  EXPECT_EQ(refusal(expansion("", 7)),
+            "d.svg: the document draws more than 1000000 elements, counting each <use> of one");
+}
+
 // --- Choosing an outline ---------------------------------------------------
 
 TEST(Svg_document, SeveralFilledOutlinesAreRefusedWithTheirNumbers) {

@@ -38,7 +38,8 @@ struct Svg_file_options {
 /// Shapes: `<path>`, `<polygon>`, `<polyline>`, `<rect>` (with rounded
 /// corners), `<circle>` and `<ellipse>`, inside `<svg>`, `<g>`, `<a>` and
 /// `<switch>`, each mapped by its own `transform` and its ancestors'
-/// (matrix, translate, scale, rotate, skewX, skewY). A shape is drawn unless
+/// (matrix, translate, scale, rotate, skewX, skewY), and drawn again where a
+/// `<use>` refers to it or to a `<symbol>` holding it. A shape is drawn unless
 /// its fill is `none` or `transparent`, its fill-opacity is 0, it is
 /// `visibility: hidden`, or it or an ancestor is `display: none` or has
 /// opacity 0, or it lies inside an element that is never drawn (`<defs>`,
@@ -50,12 +51,13 @@ struct Svg_file_options {
 /// that encloses an area: the invisible frames of icon sets, unfilled strokes
 /// and empty subpaths do not count. Several filled outlines (a compound path,
 /// a shape with holes, several shapes) are refused with a list of them and
-/// their numbers, and so is a document that draws `<text>`, `<image>`,
-/// `<use>` or `<foreignObject>`, whose outlines polyblend does not read.
+/// their numbers, and so is a document that draws `<text>`, `<image>` or
+/// `<foreignObject>`, whose outlines polyblend does not read.
 ///
 /// Throws File_error naming `source` (and the line of the element, as
 /// "drawing.svg:12: ...") for what is not XML, not SVG, malformed data,
-/// units other than px, a nested `<svg>` with a viewBox, CSS selectors it
+/// units other than px, a nested `<svg>` or a used `<symbol>` with a viewBox,
+/// a `<use>` of nothing or of an element holding it, CSS selectors it
 /// does not follow where they set those properties, and the refusals above.
 /// Throws Invalid_input for a negative or non-finite tolerance, or both `id`
 /// and `outline` set.
