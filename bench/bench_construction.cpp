@@ -61,6 +61,16 @@ void BM_reduce_polygon_cgal(benchmark::State& state) {
   }
 }
 
+// The three-country construction at the state's N with `options`.
+void time_construction(benchmark::State& state, const std::vector<Points>& shapes,
+                       const polyblend::Compatible_hierarchy_options& options) {
+  for (auto _ : state) {
+    polyblend::Compatible_hierarchy_2<> h(shapes, options);
+    benchmark::DoNotOptimize(h.topology().triangles().data());
+  }
+  state.counters["vertices"] = static_cast<double>(shapes.front().size());
+}
+
 // The construction with the size restriction, its d_max computed once
 // beforehand: d_max is measured on copies of at most 4000 points
 // (d_max_resample_size), a cost that stops growing with N and would hide
@@ -74,45 +84,25 @@ void BM_construct_scaling(benchmark::State& state) {
   }
   polyblend::Compatible_hierarchy_options options;
   options.d_max = polyblend::largest_turning_distance(outlines, options.d_max_resample_size);
-  for (auto _ : state) {
-    polyblend::Compatible_hierarchy_2<> h(shapes, options);
-    benchmark::DoNotOptimize(h.topology().triangles().data());
-  }
-  state.counters["vertices"] = static_cast<double>(shapes.front().size());
+  time_construction(state, shapes, options);
 }
 
 // The same construction as a user runs it: d_max computed inside, on the
 // resampled copies of d_max_resample_size points.
 void BM_construct_scaling_with_dmax(benchmark::State& state) {
-  const std::vector<Points>& shapes = country_set(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) {
-    polyblend::Compatible_hierarchy_2<> h(shapes);
-    benchmark::DoNotOptimize(h.topology().triangles().data());
-  }
-  state.counters["vertices"] = static_cast<double>(shapes.front().size());
+  time_construction(state, country_set(static_cast<std::size_t>(state.range(0))), {});
+}
+
+// N from 2,000 to 100,000, once per repetition: a 100,000-vertex
+// construction takes seconds.
+void scaling_sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {2000, 5000, 20000, 50000, 100000}) b->Arg(n);
+  b->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 }
 
 }  // namespace
 
 BENCHMARK(BM_reduce_polygon_polyblend)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_reduce_polygon_cgal)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_construct_scaling)
-    ->Arg(2000)
-    ->Arg(5000)
-    ->Arg(20000)
-    ->Arg(50000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_construct_scaling_with_dmax)
-    ->Arg(2000)
-    ->Arg(5000)
-    ->Arg(20000)
-    ->Arg(50000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_construct_scaling)->Apply(scaling_sizes);
+BENCHMARK(BM_construct_scaling_with_dmax)->Apply(scaling_sizes);

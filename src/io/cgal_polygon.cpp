@@ -3,6 +3,7 @@
 #include <polyblend/io/poly.h>
 #include "io/read_text.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -15,7 +16,8 @@ namespace polyblend {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+// The whitespace of C++ streams, which CGAL's operator>> skips.
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 
 // A number of the file and the line it is on.
 struct Token {
@@ -25,9 +27,8 @@ struct Token {
 };
 
 double decimal(std::string_view text, const std::string& where) {
-  const char* first = text.data() + (!text.empty() && text.front() == '+');
   double value = 0;
-  const auto [end, ec] = std::from_chars(first, text.data() + text.size(), value);
+  const auto [end, ec] = internal::read_double(text.data(), text.data() + text.size(), value);
   if (ec == std::errc::result_out_of_range)
     throw File_error(where + "the number '" + std::string(text) + "' is out of the range of doubles");
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))

@@ -52,11 +52,9 @@ class Token_reader {
 
 // One coordinate of vertex i; the refusals say which rule the token breaks.
 double parse_coordinate(const Token_reader& reader, const std::string& token, std::size_t i) {
-  const char* begin = token.data();
-  const char* end = begin + token.size();
-  if (begin != end && *begin == '+') ++begin;
+  const char* end = token.data() + token.size();
   double value = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  const auto [ptr, ec] = internal::read_double(token.data(), end, value);
   if (ec == std::errc::result_out_of_range)
     reader.fail("vertex " + std::to_string(i) + ": the number " + internal::quoted(token) +
                 " is out of the range of doubles");

@@ -4,6 +4,7 @@
 #ifndef POLYBLEND_INTERNAL_READ_TEXT_H
 #define POLYBLEND_INTERNAL_READ_TEXT_H
 
+#include <charconv>
 #include <fstream>
 #include <string>
 
@@ -18,6 +19,13 @@ std::string read_text(std::istream& in, const std::string& source);
 /// file (a folder, a pipe, a device, a socket), which it refuses before
 /// opening.
 std::ifstream open_for_reading(const std::string& path);
+
+/// std::from_chars on a decimal number that may also start with one '+'
+/// (which from_chars refuses), but not with "+-" or "++".
+inline std::from_chars_result read_double(const char* begin, const char* end, double& value) {
+  if (end - begin > 1 && begin[0] == '+' && begin[1] != '-' && begin[1] != '+') ++begin;
+  return std::from_chars(begin, end, value);
+}
 
 }  // namespace polyblend::internal
 

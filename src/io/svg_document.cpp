@@ -33,7 +33,7 @@ constexpr std::size_t listed_outlines = 20;
 // draw an element many times over, nested.
 constexpr std::size_t max_visited_elements = 1'000'000;
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
+using internal::is_space;
 
 std::string_view trimmed(std::string_view text) {
   while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
@@ -104,9 +104,8 @@ class Scanner {
   }
   std::optional<double> number() {
     skip_separators();
-    const char* first = text_.data() + at_ + (at_ < text_.size() && text_[at_] == '+');
     double value = 0;
-    const auto [end, ec] = std::from_chars(first, text_.data() + text_.size(), value);
+    const auto [end, ec] = internal::read_double(text_.data() + at_, text_.data() + text_.size(), value);
     if (ec == std::errc::result_out_of_range) fail("a number beyond the range of doubles");
     if (ec != std::errc() || !std::isfinite(value)) return std::nullopt;
     at_ = static_cast<std::size_t>(end - text_.data());
@@ -267,7 +266,9 @@ struct Rule {
   Declarations declarations;
 };
 
-// Why the shapes inside an element are not drawn, or "" when they may be.
+// What an element passes on to its content: its transform, the inherited
+// fill and visibility, why nothing inside is drawn, if so, and whether it
+// is the element chosen by id.
 struct Drawing {
   Affine transform;
   bool filled = true;  // fill is not none or transparent
@@ -459,7 +460,7 @@ class Document_reader {
     }
     if (const pugi::xml_attribute t = node.attribute("transform"))
       d.transform = d.transform * parse_transform(t.value(), place(node));
-    if (!options_.id.empty() && options_.id == node.attribute("id").value()) d.selected = found_id_ = true;
+    if (!options_.id.empty() && options_.id == node.attribute("id").value()) d.selected = true;
     return d;
   }
 
@@ -618,7 +619,7 @@ class Document_reader {
       return one_of({*options_.outline}, "outline #" + std::to_string(*options_.outline));
     }
     if (!options_.id.empty()) {
-      if (!found_id_) throw File_error(source_ + ": no element has the id \"" + options_.id + "\"");
+      if (!ids_.count(options_.id)) throw File_error(source_ + ": no element has the id \"" + options_.id + "\"");
       return one_of(selected, "the element \"" + options_.id + "\"");
     }
     if (outlines_.empty())
@@ -645,7 +646,6 @@ class Document_reader {
   std::map<std::string, pugi::xml_node, std::less<>> ids_;
   std::vector<pugi::xml_node> uses_;  // the elements that the <use>s being walked refer to
   std::size_t visited_ = 0;
-  mutable bool found_id_ = false;
 };
 
 }  // namespace

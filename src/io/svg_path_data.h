@@ -11,6 +11,9 @@
 
 namespace polyblend::internal {
 
+/// Whitespace as SVG's path data and attribute grammars have it.
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
+
 /// Every subpath of the path data `d`, in order, as a closed outline in the
 /// path's own coordinates (no flip), flattened within `tolerance`; 0 means
 /// the default share of the path's size (Svg_path_options::tolerance).

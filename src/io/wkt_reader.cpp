@@ -82,11 +82,9 @@ class Wkt_lexer {
 
 double to_number(const Wkt_lexer& lexer, const Token& token) {
   if (token.kind != Token::word) lexer.fail(token, "expected a number, found " + describe(token));
-  const char* begin = token.text.data();
-  const char* end = begin + token.text.size();
-  if (end - begin > 1 && begin[0] == '+' && begin[1] != '-' && begin[1] != '+') ++begin;  // from_chars takes no '+'
+  const char* end = token.text.data() + token.text.size();
   double value = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  const auto [ptr, ec] = internal::read_double(token.text.data(), end, value);
   if (ec == std::errc::result_out_of_range)
     lexer.fail(token, "the number " + describe(token) + " is out of the range of doubles");
   if (ec != std::errc() || ptr != end) lexer.fail(token, "expected a number, found " + describe(token));

@@ -117,6 +117,8 @@ TEST(Cgal_polygon, CgalsTestFilesAreRead) {
 TEST(Cgal_polygon, MalformedFilesNameTheLineAndTheReason) {
   EXPECT_EQ(refusal(""), "p.dat: the file holds no numbers");
   EXPECT_EQ(refusal("3\n0 0\n1 x\n"), "p.dat:3: expected a number, found 'x'");
+  EXPECT_EQ(refusal("3\n0 0\n+-1 0\n0 1"), "p.dat:3: expected a number, found '+-1'");
+  EXPECT_EQ(read("3 +0 0 +1 0 0 +1").outer, (Polygon_2d{{0, 0}, {1, 0}, {0, 1}}));
   EXPECT_EQ(refusal("3\n0 0\n1 1/0\n0 1"), "p.dat:3: the rational '1/0' has a zero denominator");
   EXPECT_EQ(refusal("3 0 0 1e999 0 0 1"), "p.dat:1: the number '1e999' is out of the range of doubles");
   EXPECT_EQ(refusal("4\n0 0\n1 0\n0 1\n"), "p.dat:1: the vertex count 4 asks for 4 points, and 3 follow");

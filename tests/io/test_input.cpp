@@ -66,6 +66,7 @@ TEST(Poly_reader, ErrorsNameTheFileTheLineAndTheExpectation) {
             "s.poly:1: the file declares 1000000000 vertices, more than the 100000 that polyblend reads of a shape");
   EXPECT_EQ(read_error("-3\n"), "s.poly:1: expected the vertex count (a non-negative integer), found '-3'");
   EXPECT_EQ(read_error("3\n0 0\n1 x\n0 1\n"), "s.poly:3: expected a number for vertex 1, found 'x'");
+  EXPECT_EQ(read_error("3\n0 0\n+-1 0\n0 1\n"), "s.poly:3: expected a number for vertex 1, found '+-1'");
   EXPECT_EQ(read_error("3\n0 0\n1 nan\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'nan'");
   EXPECT_EQ(read_error("3\n0 0\ninf 0\n0 1\n"), "s.poly:3: vertex 1 has a non-finite coordinate 'inf'");
   EXPECT_EQ(read_error("3\n0 0\n1 0\n0 1\n7\n"), "s.poly:5: unexpected data '7' after the 3 declared vertices");

@@ -358,6 +358,8 @@ TEST(Svg_document, MalformedDocumentsNameTheLineAndTheReason) {
             "d.svg:2: character 11 of the path data: expected a number, found the end of the path data");
   EXPECT_EQ(refusal(document("<g transform=\"rotate(1 2)\"><path d=\"M0 0 H5 V5 Z\"/></g>")),
             "d.svg:2: transform \"rotate(1 2)\": rotate with 2 arguments at character 1");
+  EXPECT_EQ(refusal(document("<g transform=\"translate(+-1)\"/>")),
+            "d.svg:2: transform \"translate(+-1)\": expected a number at character 11");
   EXPECT_EQ(refusal(document("<g transform=\"spin(1)\"/>")),
             "d.svg:2: transform \"spin(1)\": unknown transform function 'spin' at character 1");
   EXPECT_EQ(refusal(document("<rect width=\"5mm\" height=\"5\"/>")),
