@@ -63,6 +63,7 @@ add_library(polyblend_numeric
   src/blend/Numeric_hierarchy.cpp
   src/blend/Weight_field.cpp
   src/blend/Blender.cpp
+  src/blend/Relaxation.cpp
   src/blend/Level_repair.cpp
   src/blend/repair/Indexed_ring.cpp
   src/blend/repair/Pull_back.cpp

@@ -5,6 +5,7 @@
 //   void blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   void blend_frame_scaled(benchmark::State&, const Numeric_hierarchy&);
 //   void blend_frame_paper(benchmark::State&, const Numeric_hierarchy&);
+//   void blend_frame_relaxed(benchmark::State&, const Numeric_hierarchy&);
 //   void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
 //   void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
@@ -70,6 +71,14 @@ void blend_frame_paper(benchmark::State& state, const Numeric_hierarchy& h) {
   paper.triangle_blend = Triangle_blend::paper;
   paper.placement = Placement::paper;
   run_blend_frames(state, h, false, animation_weights(h.shape_count()), paper);
+}
+
+/// As blend_frame with ten relaxation steps: what the relaxation costs,
+/// against blend_frame in the same run.
+void blend_frame_relaxed(benchmark::State& state, const Numeric_hierarchy& h) {
+  Blender_options relaxed;
+  relaxed.relaxation_steps = 10;
+  run_blend_frames(state, h, false, animation_weights(h.shape_count()), relaxed);
 }
 
 /// One hierarchical blend frame with full scaling (w_s = 1) per iteration.

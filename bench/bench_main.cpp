@@ -17,6 +17,7 @@ namespace bench {
 
 void blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void blend_frame_paper(benchmark::State&, const Numeric_hierarchy&);
+void blend_frame_relaxed(benchmark::State&, const Numeric_hierarchy&);
 void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void morph_frame(benchmark::State&, const Numeric_hierarchy&);
 void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
@@ -97,6 +98,8 @@ void register_corpus_benchmarks() {
     benchmark::RegisterBenchmark(("BM_blend/" + name).c_str(), blend_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_blend_paper/" + name).c_str(), blend_frame_paper, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_blend_relaxed/" + name).c_str(), blend_frame_relaxed, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_blend_greedy_hierarchy/" + name).c_str(), blend_frame, std::cref(greedy_h))
         ->Unit(benchmark::kMicrosecond);

@@ -42,11 +42,12 @@ from each shape to the next, in file order, with the default construction (size 
 *default* is `--triangle-blend frame --placement fit` on the default hierarchy (`--schedule rounds`); *paper* is
 `--triangle-blend paper --placement paper`, the paper's blend and placement (doc/blending.md) on the same hierarchy;
 doc/hierarchy.md (Rounds) compares the default with the paper's greedy schedule; *flat first* is the default blend on a hierarchy built with
-`--removal-order flat` (doc/hierarchy.md). The peers, flubber 0.4.2 and GSAP 3.15.1's MorphSVGPlugin (npm,
+`--removal-order flat` (doc/hierarchy.md); *relaxed* is the default with `--relax 10`, ten steps of the
+relaxation of doc/blending.md (Relaxation). The peers, flubber 0.4.2 and GSAP 3.15.1's MorphSVGPlugin (npm,
 run by node, MorphSVG on a jsdom document), morph each pair of consecutive shapes on the same schedule with
 their defaults (tools/peers.py); they match and resample the outlines themselves, so only their simple frames
-and area drift compare. The strip under each table shows seven frames of the morph: linear (grey), default (blue),
-paper (orange)."""
+and area drift compare. The first strip under each table shows seven frames of the morph: linear (grey), default
+(blue), paper (orange); the second the same with the relaxed blend in blue."""
 
 
 def table(shapes, flags):
@@ -79,12 +80,20 @@ def main():
         default = table(shapes, ["--strip", strip] if drawn else [])
         paper = table(shapes, ["--triangle-blend", "paper", "--placement", "paper"])
         flat = table(shapes, ["--removal-order", "flat"])
+        relaxed_strip = os.path.join(images, name + "-relaxed.svg")
+        relaxed = table(shapes, ["--relax", "10"] + (["--strip", relaxed_strip] if drawn else []))
         rows = default[:3]
         rows += [r.replace("| hierarchical", "| default", 1) for r in default[3:]]
         rows += [r.replace("| hierarchical", "| paper", 1) for r in paper[3:]]
         rows += [r.replace("| hierarchical", "| flat first", 1) for r in flat[3:]]
+        rows += [r.replace("| hierarchical", "| relaxed", 1) for r in relaxed[3:]]
         rows += peer_rows(set_dir)
-        picture = f"![{name}: linear, default, paper](images/quality/{name}.svg)" if drawn else "(No strip: too large.)"
+        picture = (
+            f"![{name}: linear, default, paper](images/quality/{name}.svg)\n\n"
+            f"![{name}: linear, relaxed, paper](images/quality/{name}-relaxed.svg)"
+            if drawn
+            else "(No strip: too large.)"
+        )
         lines += [f"## {name}", "", *rows, "", picture, ""]
         print(name, file=sys.stderr)
     with open(os.path.join(root, "doc", "quality.md"), "w") as f:

@@ -103,6 +103,8 @@ inline internal::Offset<Lanes> unit_vectors(Lanes a) {
   return {negate_where(odd, polynomial(cosine, powers)), negate_where(odd, r * polynomial(sine, powers))};
 }
 
+double square(double x) { return x * x; }
+
 // The length of the edge from a to b. Coordinates are far from overflow
 // (doc/blending.md, limits), so the plain formula is used rather than the
 // slower std::hypot.
@@ -153,6 +155,7 @@ Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender
       layout_(layout_of(hierarchy_)),
       options_(options),
       repair_(options.repair ? std::make_unique<Level_repair>(hierarchy_) : nullptr),
+      relaxation_(options.relaxation_steps > 0 ? std::make_unique<Relaxation>(layout_) : nullptr),
       shape_weights_((hierarchy.triangle_count() + 1) / 2 * 2 * hierarchy.shape_count()),
       scaling_weights_(hierarchy.triangle_count()),
       direction_((hierarchy.triangle_count() + 1) / 2 * 2 + 1),
@@ -166,6 +169,9 @@ Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender
   plan_steps();
   plan_placement_order();
   if (options.repair) unplaced_.reserve(state_.size()), unrepaired_.reserve(state_.size());
+  if (options.relaxation_steps < 0)
+    throw Invalid_input(npos, npos, "relaxation steps " + std::to_string(options.relaxation_steps) + " is negative");
+  if (relaxation_) local_.resize(hierarchy.triangle_count());
   if (options.placement != Placement::paper || options.repair) {
     const Numeric_hierarchy& h = hierarchy;
     vertex_slot_.assign(h.topology().vertex_count(), 0);
@@ -342,6 +348,13 @@ void Blender_engine::blend_pairs(const Frame_weights& f, Count n, std::size_t fi
   }
 }
 
+// With relaxation steps: the block's blended triangles, for the relaxation
+// (the placement scales them by alpha).
+void Blender_engine::keep_local_triangles(std::size_t first, std::size_t size) {
+  if (relaxation_)
+    for (std::size_t i = 0; i < size; ++i) local_[first + i] = {base_[i], apex_x_[i], apex_y_[i]};
+}
+
 // Turns the blended triangles of the block to their directions.
 void Blender_engine::turn_block(std::size_t first, std::size_t size) {
   // Local copies: the stores could otherwise alias the members.
@@ -412,6 +425,10 @@ void Blender_engine::place_block(const Frame_weights& f, std::size_t first, std:
       if (ws != 0 && base[i] > 0) alpha = (1 - ws) + ws / base[i] * edge_length(e0, e1);
       half = alpha * half;
       apex = alpha * apex;
+      if (!local_.empty()) {
+        Local_triangle& l = local_[first + i];
+        l = {alpha * l.base, alpha * l.apex_x, alpha * l.apex_y};
+      }
     }
     // (sum + mid -+ half) scale as (sum -+ half) scale + ends scale / 2:
     // positions depend on the previous triangles' through fewer operations.
@@ -452,6 +469,7 @@ void Blender_engine::reconstruct_slots(const Frame_weights& f, Count n, std::siz
     const std::size_t size = std::min(block, end - first);
     blend_block(f, n, first, size);
     turn_block(first, size);
+    keep_local_triangles(first, size);
     if (first == 0) place_root(f, trace);
     place_slots<traced, traced>(f, first, first == 0 ? 1 : 0, size, trace);
   }
@@ -467,6 +485,7 @@ void Blender_engine::reconstruct_repaired_slots(const Frame_weights& f, Count n,
     const std::size_t size = std::min(block, end - first);
     blend_block(f, n, first, size);
     turn_block(first, size);
+    keep_local_triangles(first, size);
     std::size_t lo = 0;
     if (first == 0) {
       place_root(f, trace);
@@ -515,6 +534,7 @@ void Blender_engine::frame(const Frame_weights& f, int stop_level, Blend_trace* 
     for (std::size_t v = 0; v < shape.size(); ++v) state_[2 * v] = shape[v].x, state_[2 * v + 1] = shape[v].y;
     return;
   }
+  if (relaxation_ && stop_level == 0) relax();
   if (repair_) unrepaired_.assign(state_.begin(), state_.end());
   place_polygon(f, stop_level);
   if (!repair_ || level_is_simple(stop_level)) return;
@@ -522,6 +542,7 @@ void Blender_engine::frame(const Frame_weights& f, int stop_level, Blend_trace* 
   report_.repaired = true;
   reconstruct_repaired<traced>(f, stop_level, trace);  // sets report_.simple
   if (report_.simple) {
+    if (relaxation_ && stop_level == 0) relax_repaired();
     with_level_ids(stop_level, [&](const auto& ids) { blend_linearly(f, ids); });
     repair_->return_to_unrepaired(state_.data(), unrepaired_.data(), linear_.data(), report_);
   }
@@ -539,6 +560,64 @@ void Blender_engine::place_repaired(const Frame_weights& f, int stop_level) {
   if (level_is_simple(stop_level)) return;
   state_.swap(unplaced_);
   report_.placed = false;
+}
+
+// The relaxation of the output, scaled back to the area the reconstruction
+// gave it (doc/blending.md, Relaxation).
+void Blender_engine::relax() {
+  const double before = output_area();
+  relaxation_->relax(state_.data(), local_, options_.relaxation_steps);
+  scale_to_area(before);
+}
+
+// The signed area of the output polygon in state_.
+double Blender_engine::output_area() const {
+  const std::size_t count = hierarchy_.input_vertex_count();
+  double twice = 0.0;
+  for (std::size_t i = 0, j = count - 1; i < count; j = i++)
+    twice += state_[2 * j] * state_[2 * i + 1] - state_[2 * i] * state_[2 * j + 1];
+  return 0.5 * twice;
+}
+
+// The repaired polygon moved toward its relaxation, so that it starts its
+// return to the relaxed plain blend from nearby: all the way, or 1/2, 1/4,
+// 1/8 of the way, the first that keeps it simple (else not at all).
+void Blender_engine::relax_repaired() {
+  unplaced_.assign(state_.begin(), state_.end());
+  relax();
+  relaxed_.assign(state_.begin(), state_.end());
+  const std::size_t points = 2 * hierarchy_.topology().vertex_count();
+  for (double share = 1.0; share >= 0.125; share /= 2) {
+    for (std::size_t i = 0; i < points; ++i) state_[i] = unplaced_[i] + share * (relaxed_[i] - unplaced_[i]);
+    if (level_is_simple(0)) return;
+  }
+  state_.swap(unplaced_);
+}
+
+// Scales the positions of every vertex id about the output's vertex centroid
+// toward the area `area` in magnitude: by f with f^2 = (|area| + c S) /
+// (|now| + c S), S the mean squared distance of the output's vertices from
+// their centroid and c = 1/10, and f kept within [2/3, 3/2]. The term c S
+// (a tenth of the area of a circle through the vertices, over pi) makes f
+// continuous everywhere and 1 where both areas are 0 (a flat blend halfway
+// between a shape and its mirror image), and costs a few percent of the
+// correction on round shapes.
+void Blender_engine::scale_to_area(double area) {
+  const std::size_t count = hierarchy_.input_vertex_count();
+  double cx = 0.0, cy = 0.0;
+  for (std::size_t i = 0; i < count; ++i) cx += state_[2 * i], cy += state_[2 * i + 1];
+  cx /= static_cast<double>(count), cy /= static_cast<double>(count);
+  double spread = 0.0;
+  for (std::size_t i = 0; i < count; ++i) spread += square(state_[2 * i] - cx) + square(state_[2 * i + 1] - cy);
+  const double floor = 0.1 * spread / static_cast<double>(count);
+  const double squared = (std::fabs(area) + floor) / (std::fabs(output_area()) + floor);
+  if (!std::isfinite(squared) || !(floor > 0)) return;
+  const double factor = std::clamp(std::sqrt(squared), 2.0 / 3.0, 1.5);
+  if (factor == 1.0) return;
+  for (std::size_t v = 0; v < hierarchy_.topology().vertex_count(); ++v) {
+    state_[2 * v] = cx + factor * (state_[2 * v] - cx);
+    state_[2 * v + 1] = cy + factor * (state_[2 * v + 1] - cy);
+  }
 }
 
 // The shape whose weight is the only nonzero one in every triangle, or npos.

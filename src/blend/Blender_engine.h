@@ -8,6 +8,7 @@
 #include "base/Simplicity_sweep.h"
 #include "blend/Level_repair.h"
 #include "blend/Numeric_layout.h"
+#include "blend/Relaxation.h"
 
 #include <array>
 #include <cstddef>
@@ -94,13 +95,20 @@ class Blender_engine {
   void place_block(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
   const Polygon_2d& output();
   void place_repaired(const Frame_weights& f, int stop_level);
+  void keep_local_triangles(std::size_t first, std::size_t size);
+  void relax();
+  void relax_repaired();
+  double output_area() const;
+  void scale_to_area(double area);
   std::size_t sole_shape(const Frame_weights& f) const;
   double largest_move(int stop_level);
 
   const Numeric_hierarchy hierarchy_;  // a copy: it shares the data, which never changes
   const Numeric_layout& layout_;
   Blender_options options_;
-  std::unique_ptr<Level_repair> repair_;  // with repair on
+  std::unique_ptr<Level_repair> repair_;    // with repair on
+  std::unique_ptr<Relaxation> relaxation_;  // with relaxation steps
+  std::vector<Local_triangle> local_;       // with relaxation steps: per slot, its blended triangle as placed
   Repair_report report_;
   Simplicity_sweep sweep_;
   Polygon_2d level_points_;  // a level polygon for the sweep and the measures
@@ -113,6 +121,7 @@ class Blender_engine {
   std::vector<double> unplaced_;     // a repaired frame's state_ before its placement
   std::vector<double> unrepaired_;   // with repair on, the plain reconstruction before its placement
   std::vector<double> plain_;        // a repaired frame's plain blend, in place
+  std::vector<double> relaxed_;      // a repaired frame relaxed
   // Per block, its slots (from the block's first) in placement order.
   std::vector<std::uint8_t> place_order_;
   // The scales of the averaging: at 4 e the scale s_e, twice, and s_e / 2,

@@ -77,6 +77,10 @@ void Blend_flags::add_to(CLI::App* sub, bool with_repair) {
              {{"fit", Placement::fit_to_inputs}, {"linear", Placement::fit_to_linear}, {"paper", Placement::paper}},
              "fit (default: the mean of the rigid fits to the inputs), linear (the rigid fit to the linear blend) or "
              "paper (the root's blended place)");
+  sub->add_option("--relax", options.relaxation_steps,
+                  "Relaxation steps after the reconstruction (default 0: the paper's reconstruction as it is; 10: "
+                  "smoother, more often simple, about 10x slower; doc/blending.md)")
+      ->check(CLI::Range(0, 1000));
   if (with_repair)
     sub->add_flag("--repair", options.repair, "Repair self-intersections level by level (paper 7.2; doc/blending.md)");
 }

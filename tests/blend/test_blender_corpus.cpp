@@ -3,7 +3,10 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
+#include <polyblend/base/Invalid_input.h>
+#include <polyblend/base/check_simple.h>
 #include <polyblend/base/numbers.h>
+#include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/correspondence/resample.h>
@@ -296,3 +299,87 @@ INSTANTIATE_TEST_SUITE_P(Sets, Corpus_set, ::testing::ValuesIn(polyblend_test::c
                          });
 
 }  // namespace
+
+// ---- relaxation ---------------------------------------------------------------------
+
+namespace {
+
+Blender_options relaxed(int steps = 10) {
+  Blender_options options;
+  options.relaxation_steps = steps;
+  return options;
+}
+
+}  // namespace
+
+// A rigid motion of the inputs is still reproduced exactly: every blended
+// triangle is then the shape's own, so the relaxation has nothing to move.
+TEST(Relaxation, RotatedCopiesStillBlendToTheIntermediateRotation) {
+  const Polygon_2d shape = read_poly(polyblend_test::data_dir() + "/sets/paper-bird-donkey-n200/mdi-bird.poly");
+  for (int degrees : {60, 170}) {
+    const double angle = degrees * pi / 180;
+    Polygon_2d moved;
+    for (const Point_2d& p : shape) {
+      const Point_2d r = rotated(p, {0, 0}, angle);
+      moved.push_back({r.x + 250, r.y - 40});
+    }
+    Blender blender(numeric_hierarchy({shape, moved}), relaxed());
+    for (double t : {0.25, 0.5}) {
+      Polygon_2d expected;
+      for (const Point_2d& p : shape) expected.push_back(rotated(p, {0, 0}, t * angle));
+      EXPECT_LE(distance_up_to_translation(blender.blend({1 - t, t}), expected), 1e-9 * extent(shape))
+          << degrees << " degrees, t = " << t;
+    }
+  }
+}
+
+// Over a morph through each small corpus set, the relaxed blend is simple in
+// at least as many frames as the reconstruction, turns less (the absolute
+// turning over the inputs' weighted mean), keeps the area within 3%, and
+// gives each shape exactly at its own weight.
+TEST(Relaxation, MoreFramesSimpleAndSmootherOnTheSmallCorpusSets) {
+  for (const std::string& set : polyblend_test::corpus_sets()) {
+    const Numeric_hierarchy& h = corpus_hierarchy(set);
+    if (h.input_vertex_count() > 500) continue;
+    std::vector<double> areas, turning;
+    for (std::size_t s = 0; s < h.shape_count(); ++s) {
+      areas.push_back(signed_area(input_points(h, s)));
+      turning.push_back(absolute_turning(input_points(h, s)));
+    }
+    Blender plain(h), relaxing(h, relaxed());
+    int simple[2] = {0, 0};
+    double wiggle[2] = {0, 0}, drift = 0;
+    constexpr std::size_t frames = 21;
+    for (std::size_t k = 0; k < frames; ++k) {
+      const std::vector<double> w = morph_through_shapes(h.shape_count(), k, frames);
+      double area = 0, turn = 0;
+      for (std::size_t s = 0; s < w.size(); ++s) area += w[s] * areas[s], turn += w[s] * turning[s];
+      const Polygon_2d outputs[2] = {plain.blend(w), relaxing.blend(w)};
+      for (int r = 0; r < 2; ++r) {
+        simple[r] += check_simple(outputs[r]).simple;
+        wiggle[r] += absolute_turning(outputs[r]) / turn / frames;
+      }
+      drift += std::abs(signed_area(outputs[1]) / area - 1) / frames;
+      if (k == 0) EXPECT_EQ(outputs[1], input_points(h, 0)) << set;
+    }
+    std::printf(
+        "[ info     ] %s: %d / %d frames simple relaxed (%d unrelaxed), wiggle %.3f (%.3f), area drift %.2f%%\n",
+        set.c_str(), simple[1], static_cast<int>(frames), simple[0], wiggle[1], wiggle[0], 100 * drift);
+    EXPECT_GE(simple[1], simple[0]) << set;
+    EXPECT_LT(wiggle[1], wiggle[0]) << set;
+    EXPECT_LE(drift, 0.03) << set;
+  }
+}
+
+// The same frame twice gives the same bits, and a negative step count is refused.
+TEST(Relaxation, IsReproducibleAndRefusesNegativeSteps) {
+  const Numeric_hierarchy& h = corpus_hierarchy("paper-shark-kettle-airplane-n300");
+  Blender a(h, relaxed()), b(h, relaxed());
+  const std::vector<double> w = {0.2, 0.5, 0.3};
+  const Polygon_2d first = a.blend(w);
+  a.blend({0.6, 0.2, 0.2});
+  EXPECT_EQ(a.blend(w), first);
+  EXPECT_EQ(b.blend(w), first);
+  EXPECT_NE(first, Blender(h).blend(w));
+  EXPECT_THROW(Blender(h, relaxed(-1)), Invalid_input);
+}

@@ -113,6 +113,15 @@ struct Blender_options {
   Triangle_blend triangle_blend = Triangle_blend::frame;
   /// Where the blended polygon is put.
   Placement placement = Placement::fit_to_inputs;
+  /// Steps of the relaxation of the output (doc/blending.md, Relaxation):
+  /// after the reconstruction, every vertex moves so that the triangles of
+  /// the hierarchy come closest, in least squares, to their blended
+  /// triangles, each turned by its own best rotation, and the output is
+  /// then scaled back toward the reconstruction's area. 0 (the default)
+  /// keeps the reconstruction of paper 6.3 as it is; 10 makes more frames
+  /// simple and smoother on unlike shapes, for about ten times the time of
+  /// a frame.
+  int relaxation_steps = 0;
 };
 
 /// What the self-intersection repair did in the last frame. The counts sum
