@@ -35,6 +35,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(pugixml 1.13 REQUIRED)
+# The turning distance's FFT (header-only, MPL2; doc/turning_function.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -92,7 +94,7 @@ target_include_directories(polyblend_numeric PUBLIC
 # The private headers, by stage: never installed.
 target_include_directories(polyblend_numeric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Header-only and used in src/ only: nothing of them is exported.
-target_link_libraries(polyblend_numeric PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+target_link_libraries(polyblend_numeric PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:Boost::headers>)
 # The SVG document reader's XML parser: a static polyblend_numeric passes it
 # on to the link of its users (cmake/polyblendConfig.cmake.in finds it).

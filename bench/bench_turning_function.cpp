@@ -1,15 +1,21 @@
 // The turning-function distance between two star-shaped polygons of N
-// vertices each: N^2 critical shifts; and d_max of a set of them against
-// the shape count, in units of that pair (its first benchmark).
+// vertices each: N^2 critical shifts; between two coastlines resampled to N
+// vertices, against the full sweep over every critical shift in the same
+// run; and d_max of a set of stars against the shape count, in units of
+// that pair (its first benchmark).
 #include <polyblend/correspondence/Turning_function_2.h>
+#include <polyblend/correspondence/resample.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
+#include <polyblend/io/poly.h>
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -38,6 +44,33 @@ void BM_turning_distance(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Canada and Greenland (the 20,000-vertex corpus set) resampled to N
+// vertices by arc length: real outlines, whose turns a grid of shifts bounds
+// well.
+std::array<polyblend::Polygon_2d, 2> coastlines(std::size_t n) {
+  const std::string set = POLYBLEND_BENCH_DATA_DIR "/sets/geo-canada-usa-greenland-n20000/";
+  return {polyblend::resample_by_arc_length(polyblend::read_poly(set + "geo-canada.poly"), n),
+          polyblend::resample_by_arc_length(polyblend::read_poly(set + "geo-greenland.poly"), n)};
+}
+
+void BM_turning_distance_coastlines(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const auto shapes = coastlines(n);
+  for (auto _ : state) benchmark::DoNotOptimize(polyblend::turning_function_distance(shapes[0], shapes[1]));
+  state.counters["shifts/s"] =
+      benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// The baseline: the same pairs swept over all N^2 critical shifts.
+void BM_turning_distance_coastlines_full_sweep(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const auto shapes = coastlines(n);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(polyblend::testing::turning_function_distance_full_sweep(shapes[0], shapes[1]));
+  state.counters["shifts/s"] =
+      benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // d_max of `count` stars of 250 vertices on one thread: every pair up to
 // exact_d_max_shapes shapes, then two sweeps of count - 1 distances each.
 void BM_d_max(benchmark::State& state) {
@@ -52,3 +85,10 @@ void BM_d_max(benchmark::State& state) {
 
 BENCHMARK(BM_d_max)->Arg(4)->Arg(16)->Arg(17)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_turning_distance)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_turning_distance_coastlines)->Arg(1000)->Arg(4000)->Arg(20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_turning_distance_coastlines_full_sweep)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(20000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);

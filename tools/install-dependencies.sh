@@ -7,7 +7,7 @@ sudo_if_needed apt-get update -qq
 sudo_if_needed apt-get install -y -qq --no-install-recommends \
   cmake make g++ ccache \
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev \
-  libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev libpugixml-dev pkg-config \
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libcairo2-dev libpugixml-dev libeigen3-dev pkg-config \
   doxygen libcpp-httplib-dev chromium
 # clang with its sanitizer and libFuzzer runtimes, for tools/sanitizer-checks.sh;
 # clang-format for the layout check of the tests.

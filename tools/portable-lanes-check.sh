@@ -19,12 +19,14 @@ cmake --build "$build" -j2 --target polyblend_cli test_blender test_blender_corp
 python3 tools/compare_blends.py "$main/polyblend" "$build/polyblend" 1e-12
 
 if command -v aarch64-linux-gnu-g++ >/dev/null; then
-  # Boost and nlohmann-json are header-only: their headers alone, without
+  # Boost, nlohmann-json and Eigen are header-only: their headers alone, without
   # the host's others (CGAL among them, which the numeric target must not need).
   headers_only=$(mktemp -d)
   trap 'rm -rf "$headers_only"' EXIT
   ln -s /usr/include/boost "$headers_only/boost"
   ln -s /usr/include/nlohmann "$headers_only/nlohmann"
+  ln -s /usr/include/eigen3/Eigen "$headers_only/Eigen"
+  ln -s /usr/include/eigen3/unsupported "$headers_only/unsupported"
   for source in src/base/*.cpp src/correspondence/*.cpp src/blend/*.cpp src/io/*.cpp; do
     aarch64-linux-gnu-g++ -std=c++17 -O2 -Wall -Wextra -Werror -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude -I"$build/include" -Isrc \
       -isystem "$headers_only" -c "$source" -o /dev/null

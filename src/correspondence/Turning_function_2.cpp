@@ -1,8 +1,12 @@
 #include <polyblend/base/numbers.h>
 #include <polyblend/correspondence/Turning_function_2.h>
 
+#include <unsupported/Eigen/FFT>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -344,7 +348,8 @@ class Event_sorter {
 // and F(t) - F(anchor) = rise - 2 pi (t - anchor) (M(t) + M(anchor)).
 class Shift_sweep {
  public:
-  Shift_sweep(double mean_at_zero, double slope) : mean_at_zero_(mean_at_zero), slope_(slope) {}
+  Shift_sweep(double mean_at_zero, double slope, double start = 0.0)
+      : mean_at_zero_(mean_at_zero), slope_(slope), shift_(start), best_shift_(start) {}
 
   void pass(const std::vector<Event>& events) {
     const double anchor = shift_;
@@ -378,10 +383,10 @@ class Shift_sweep {
  private:
   double mean_at_zero_;
   double slope_;
-  double shift_ = 0.0;
+  double shift_;
   // F(best shift) - F(anchor).
   double best_value_ = 0.0;
-  double best_shift_ = 0.0;
+  double best_shift_;
 };
 
 // Events are sorted one block of shifts at a time, which keeps memory small.
@@ -423,8 +428,19 @@ void sweep_in_blocks(Event_lists& lists, std::size_t event_count, std::size_t ta
   }
 }
 
-// The critical shift that minimises the incrementally computed objective.
-double best_critical_shift(const Turning_function& P, const Turning_function& Q, const Progress& progress) {
+double best_critical_shift_pruned(const Turning_function& P, const Turning_function& Q, const Progress& progress);
+// Below this many events the full sweep is as fast as the grid.
+constexpr std::size_t pruned_sweep_events = std::size_t(1) << 16;
+
+// The critical shift that minimises the incrementally computed objective:
+// over the intervals the grid could not rule out where it rules out most,
+// else over all.
+double best_critical_shift(const Turning_function& P, const Turning_function& Q, const Progress& progress,
+                           bool pruned = true) {
+  if (pruned && P.breakpoints.size() * Q.breakpoints.size() >= pruned_sweep_events) {
+    const double shift = best_critical_shift_pruned(P, Q, progress);
+    if (shift >= 0.0) return shift;
+  }
   const std::vector<double> d = jumps(P);
   const std::vector<double> e = jumps(Q);
   Event_lists lists(P, Q, d, e);
@@ -432,6 +448,302 @@ double best_critical_shift(const Turning_function& P, const Turning_function& Q,
   sweep_in_blocks(lists, P.breakpoints.size() * Q.breakpoints.size(), target_block_size(Q.breakpoints.size()), sweep,
                   progress);
   return sweep.best_shift();
+}
+
+// ---------------------------------------------------------------------------
+// Pruning by a grid of shifts
+//
+// With c_ij = 2 d_i e_j at the critical shift tau_ij in (0, 1], for t in [0, 1)
+//   A(t) = A(0) + A'(0+) t + sum_ij c_ij ramp(t - tau_ij),
+// and for x in (-1, 1), ramp(x) = -B(x) + x^2 / 2 + x / 2 + 1 / 12 with B the
+// periodic function that is x^2 / 2 - x / 2 + 1 / 12 on [0, 1). The sum of
+// the polynomial terms needs only the moments sum c, sum c tau, sum c tau^2;
+// sum c B(t - tau) is the circular convolution of B with the correlation of
+// the jumps of Theta_P and Theta_Q, which an FFT evaluates at G grid shifts
+// k / G at once, each jump spread over its two grid neighbours with its
+// first moment kept. The spreading adds to the B term exactly half the
+// variance of the spread positions (B'' = 1), which is subtracted, except
+// for pairs whose tau lies within 2 / G of the grid shift (where B has its
+// kink): their error is at most (2 / G + 1 / G^2) |c|, and their sum of |c|
+// is bounded by one more correlation, of the jumps' magnitudes binned.
+// Between two grid shifts, A lies at least (1 / 4G) sum |c| (over the pairs
+// between them) below its chord and -M^2 is concave, so F is at least the
+// smaller end value less that much. Only the intervals whose bound can beat
+// the objective at the best grid shift are swept exactly.
+
+using Spectrum = std::vector<std::complex<double>>;
+
+// The buffers of the grid, kept per thread: a distance on a large grid would
+// otherwise spend more time having fresh memory mapped than computing.
+struct Grid_workspace {
+  Eigen::FFT<double> fft;
+  std::size_t kernel_grid = 0;
+  Spectrum kernel;  // the transform of B on the grid
+  std::vector<double> p_linear, p_magnitude, q_linear, q_magnitude, scratch;
+  Spectrum fx, fy;
+  std::vector<double> convolved, near, inside, value, error;
+  Grid_workspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
+};
+
+// Jumps spread over the grid: weight (1 - f) at cell k and f at k + 1 for a
+// breakpoint at (k + f) / G, and |jump| binned at cell k; returns their
+// summed spread variance (in shifts^2), weighted by the jumps.
+double spread_jumps(const std::vector<double>& breakpoints, const std::vector<double>& jumps, std::size_t grid,
+                    std::vector<double>& linear, std::vector<double>& magnitude) {
+  linear.assign(grid, 0.0);
+  magnitude.assign(grid, 0.0);
+  const double g = static_cast<double>(grid);
+  double weighted_variance = 0.0;
+  for (std::size_t i = 0; i < breakpoints.size(); ++i) {
+    const double x = breakpoints[i] * g;
+    const std::size_t k = std::min(static_cast<std::size_t>(x), grid - 1);
+    const double f = x - static_cast<double>(k);
+    linear[k] += jumps[i] * (1.0 - f);
+    linear[(k + 1) % grid] += jumps[i] * f;
+    magnitude[k] += std::abs(jumps[i]);
+    weighted_variance += jumps[i] * f * (1.0 - f) / (g * g);
+  }
+  return weighted_variance;
+}
+
+// sum_ij c_ij tau_ij and sum_ij c_ij tau_ij^2, tau_ij = a_i - b_j + [a_i <= b_j].
+std::array<double, 2> shift_moments(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
+                                    const std::vector<double>& e) {
+  const std::vector<double>& a = P.breakpoints;
+  const std::vector<double>& b = Q.breakpoints;
+  const std::size_t n = b.size();
+  // Suffix sums over Q of e, e b, e b^2.
+  std::vector<double> e0(n + 1, 0.0), e1(n + 1, 0.0), e2(n + 1, 0.0);
+  for (std::size_t j = n; j-- > 0;) {
+    e0[j] = e0[j + 1] + e[j];
+    e1[j] = e1[j + 1] + e[j] * b[j];
+    e2[j] = e2[j + 1] + e[j] * b[j] * b[j];
+  }
+  double first = 0.0, second = 0.0;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    while (j < n && b[j] < a[i]) ++j;  // the pairs with a_i <= b_j are j.. n-1
+    const double x = a[i];
+    // sum_j e_j (x - b_j) and its square, plus the wrapped pairs' extra 1.
+    const double all1 = x * e0[0] - e1[0], all2 = x * x * e0[0] - 2 * x * e1[0] + e2[0];
+    const double wrapped0 = e0[j], wrapped1 = x * e0[j] - e1[j];
+    first += d[i] * (all1 + wrapped0);
+    second += d[i] * (all2 + 2 * wrapped1 + wrapped0);
+  }
+  return {2 * first, 2 * second};
+}
+
+// dA/dt just after t: 4 pi Theta_P(t) + 4 pi^2 - 2 sum_i d_i Theta_Q(s_i^-),
+// s_i in (0, 1] where jump i of Theta_P(. + t) lies (initial_slope at t = 0).
+double slope_after(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d, double t) {
+  const std::vector<double>& a = P.breakpoints;
+  const std::vector<double>& b = Q.breakpoints;
+  double cross_rate = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double s = aligning_shift(a[i], t);
+    const std::size_t j = static_cast<std::size_t>(std::lower_bound(b.begin(), b.end(), s) - b.begin()) - 1;
+    cross_rate += d[i] * Q.angles[j];
+  }
+  const std::size_t piece = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), t) - a.begin()) - 1;
+  return 4.0 * pi * P.angles[piece] + 4.0 * pi * pi - 2.0 * cross_rate;
+}
+
+// The events with a shift in (from, to], sorted by shift.
+std::vector<Event> events_between(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
+                                  const std::vector<double>& e, double from, double to) {
+  const std::vector<double>& a = P.breakpoints;
+  const std::vector<double>& b = Q.breakpoints;
+  std::vector<Event> out;
+  // The indices j with b_j in [lo, hi), one more on each side: the shifts
+  // are then decided as computed.
+  const auto range = [&](double lo, double hi) {
+    const auto at = [&](double x) {
+      return static_cast<std::size_t>(std::lower_bound(b.begin(), b.end(), x) - b.begin());
+    };
+    const std::size_t first = at(lo), last = at(hi);
+    return std::pair<std::size_t, std::size_t>{first > 0 ? first - 1 : 0, std::min(b.size(), last + 1)};
+  };
+  const auto take = [&](std::size_t i, std::size_t first, std::size_t last) {
+    for (std::size_t j = first; j < last; ++j) {
+      const double t = aligning_shift(a[i], b[j]);
+      if (t > from && t <= to) out.push_back({t, 2.0 * d[i] * e[j]});
+    }
+  };
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double lo = a[i] - to, hi = a[i] - from;
+    if (lo >= 0.0 || hi <= 0.0) {
+      const auto [first, last] = lo >= 0.0 ? range(lo, hi) : range(lo + 1.0, hi + 1.0);
+      take(i, first, last);
+    } else {
+      // Two ranges, [lo + 1, 1) and [0, hi), taken without their overlap.
+      const auto high = range(lo + 1.0, 1.0), low = range(0.0, hi);
+      take(i, high.first, high.second);
+      take(i, low.first, std::min(low.second, high.first));
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Event& x, const Event& y) { return x.shift < y.shift; });
+  return out;
+}
+
+// The circular correlation r[k] = sum_l x[l + k] y[l] of two real sequences
+// of length G (a power of two) into `out`, convolved with the workspace's
+// kernel when asked.
+void correlation(Grid_workspace& w, const std::vector<double>& x, const std::vector<double>& y, bool with_kernel,
+                 std::vector<double>& out) {
+  w.fft.fwd(w.fx, x);
+  w.fft.fwd(w.fy, y);
+  for (std::size_t k = 0; k < w.fx.size(); ++k) {
+    w.fx[k] *= std::conj(w.fy[k]);
+    if (with_kernel) w.fx[k] *= w.kernel[k];
+  }
+  w.fft.inv(out, w.fx, static_cast<Eigen::Index>(x.size()));
+}
+
+// Per grid shift k / G, the sum of `near` over the cells k - r .. k + r
+// (circularly), each clamped below at 0 where rounding made a sum of
+// magnitudes negative.
+void window_sums(const std::vector<double>& near, std::size_t r, std::vector<double>& out) {
+  const std::size_t grid = near.size();
+  out.resize(grid);
+  for (std::size_t k = 0; k < grid; ++k) {
+    double w = 0.0;
+    for (std::size_t i = grid - r; i <= grid + r; ++i) w += std::max(0.0, near[(k + i) % grid]);
+    out[k] = w;
+  }
+}
+
+// The grid's bound on F over each interval [k / G, (k + 1) / G], and the
+// grid shift of the smallest F.
+struct Grid_bounds {
+  std::vector<double> lower;
+  double best_shift = 0.0;
+};
+
+Grid_bounds grid_bounds(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
+                        const std::vector<double>& e, std::size_t grid) {
+  const double h = 1.0 / static_cast<double>(grid);
+  thread_local Grid_workspace w;
+  if (w.kernel_grid != grid) {
+    w.scratch.resize(grid);
+    for (std::size_t k = 0; k < grid; ++k) {
+      const double x = static_cast<double>(k) * h;
+      w.scratch[k] = 0.5 * x * x - 0.5 * x + 1.0 / 12.0;
+    }
+    w.fft.fwd(w.kernel, w.scratch);
+    w.kernel_grid = grid;
+  }
+  const double variance_p = spread_jumps(P.breakpoints, d, grid, w.p_linear, w.p_magnitude);
+  const double variance_q = spread_jumps(Q.breakpoints, e, grid, w.q_linear, w.q_magnitude);
+  const std::vector<double>& convolved = w.convolved;
+  const std::vector<double>& near = w.near;
+  correlation(w, w.p_linear, w.q_linear, true, w.convolved);
+  correlation(w, w.p_magnitude, w.q_magnitude, false, w.scratch);
+  // The pairs (i, j) with |tau_ij - k / G| < 2 / G have cell differences
+  // within 2 of k, those with tau_ij in [k / G, (k + 1) / G] within 1.
+  window_sums(w.scratch, 2, w.near);
+  window_sums(w.scratch, 1, w.inside);
+
+  const double c0 = 8.0 * pi * pi;
+  const auto [c1, c2] = shift_moments(P, Q, d, e);
+  const double spread_correction = two_pi * (variance_p + variance_q);
+  const Moments at_zero = moments_at(P, Q, 0.0);
+  const double a0 = at_zero.spread + at_zero.mean * at_zero.mean;
+  const double slope0 = initial_slope(P, Q, d);
+  double total = 0.0;
+  for (double x : w.p_magnitude) total += x;
+  double total_q = 0.0;
+  for (double x : w.q_magnitude) total_q += x;
+  // Rounding, with a hundredfold room: an FFT convolution errs by about
+  // 5 log2(G) epsilon |x|_2 |y|_2 <= 1e-14 sum |d| sum |e| at every entry; the
+  // other terms are sums of that size, A(0) and M^2.
+  const double m2 = (std::abs(at_zero.mean) + two_pi) * (std::abs(at_zero.mean) + two_pi);
+  const double margin = 1e-12 * (2.0 * total * total_q + a0 + m2);
+  std::vector<double>& value = w.value;
+  std::vector<double>& error = w.error;
+  value.resize(grid + 1);
+  error.resize(grid + 1);
+  for (std::size_t k = 0; k <= grid; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const std::size_t cell = k % grid;
+    const double b_term = 2.0 * convolved[cell] - spread_correction;  // c = 2 d e
+    const double poly = c0 * t * t / 2 - c1 * t + c2 / 2 + c0 * t / 2 - c1 / 2 + c0 / 12;
+    const double area = a0 + slope0 * t + poly - b_term;
+    const double mean = at_zero.mean + two_pi * t;
+    value[k] = area - mean * mean;
+    error[k] = (0.36 * h + 0.25 * h * h) * 2.0 * near[cell] + margin;
+  }
+  // The end t = 1 stands for 0 a lap later; its value is F(0) (F has period 1).
+  Grid_bounds out;
+  out.lower.resize(grid);
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < grid; ++k) {
+    out.lower[k] = std::min(value[k] - error[k], value[k + 1] - error[k + 1]) - 0.5 * h * w.inside[k];
+    if (value[k] < value[best]) best = k;
+  }
+  out.best_shift = static_cast<double>(best) * h;
+  return out;
+}
+
+// The critical shift of the smallest objective among those of the intervals
+// the grid could not rule out, or -1 when they are too many to gain. The
+// grid starts at about 4 (m + n) shifts, and is made 4 times finer (up to
+// 64 (m + n)) while the events left to sweep would outnumber 8 grid shifts:
+// its slack falls with the square of its spacing, so wiggly shapes, whose
+// turns sum high, need it finer.
+// The grid after its refinement, with the objective at its best shift and
+// the number of intervals it could not rule out.
+struct Grid_pass {
+  Grid_bounds bounds;
+  std::size_t grid = 1024;
+  double best = 0.0;
+  std::size_t candidates = 0;
+};
+
+Grid_pass rule_out_shifts(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
+                          const std::vector<double>& e) {
+  const std::size_t m = P.breakpoints.size(), n = Q.breakpoints.size();
+  Grid_pass pass;
+  while (pass.grid < 4 * (m + n)) pass.grid *= 2;
+  for (;;) {
+    pass.bounds = grid_bounds(P, Q, d, e, pass.grid);
+    pass.best = moments_at(P, Q, pass.bounds.best_shift).spread;
+    pass.candidates = 0;
+    for (double lower : pass.bounds.lower) pass.candidates += lower <= pass.best;
+    const double events = static_cast<double>(pass.candidates) * static_cast<double>(m) * static_cast<double>(n) /
+                          static_cast<double>(pass.grid);
+    if (events <= 8.0 * static_cast<double>(pass.grid) || pass.grid >= 16 * (m + n)) return pass;
+    pass.grid *= 4;
+  }
+}
+
+double best_critical_shift_pruned(const Turning_function& P, const Turning_function& Q, const Progress& progress) {
+  const std::vector<double> d = jumps(P), e = jumps(Q);
+  const Grid_pass pass = rule_out_shifts(P, Q, d, e);
+  internal::report(progress, shift_steps / 2, shift_steps);
+  if (pass.candidates > pass.grid / 8) return -1.0;
+  const Grid_bounds& bounds = pass.bounds;
+  const std::size_t grid = pass.grid;
+  double best = pass.best;
+  double best_shift = bounds.best_shift;
+  const double h = 1.0 / static_cast<double>(grid);
+  const double mean_at_zero = moments_at(P, Q, 0.0).mean;
+  for (std::size_t k = 0; k < grid;) {
+    if (bounds.lower[k] > best) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < grid && bounds.lower[end] <= best) ++end;
+    const double from = static_cast<double>(k) * h, to = static_cast<double>(end) * h;
+    Shift_sweep sweep(mean_at_zero, slope_after(P, Q, d, from), from);
+    sweep.pass(events_between(P, Q, d, e, from, to));
+    const double shift = sweep.best_shift() < 1.0 ? sweep.best_shift() : 0.0;
+    const double value = moments_at(P, Q, shift).spread;
+    if (value < best) best = value, best_shift = shift;
+    k = end;
+  }
+  internal::report(progress, shift_steps, shift_steps);
+  return best_shift;
 }
 
 // Shifting P by t against Q pairs the same points as shifting Q by 1 - t
@@ -459,6 +771,24 @@ Turning_distance_result turning_function_distance_details(const Polygon_2d& P, c
 
 double turning_function_distance(const Polygon_2d& P, const Polygon_2d& Q) {
   return turning_function_distance_details(P, Q).distance;
+}
+
+Turning_distance_result testing::turning_function_distance_full_sweep(const Polygon_2d& P, const Polygon_2d& Q) {
+  const Turning_function fP = checked_turning_function(P, 0);
+  const Turning_function fQ = checked_turning_function(Q, 1);
+  const double t = fQ.breakpoints.size() <= fP.breakpoints.size()
+                       ? best_critical_shift(fP, fQ, {}, false)
+                       : opposite_shift(best_critical_shift(fQ, fP, {}, false));
+  return result_at(fP, fQ, t);
+}
+
+double testing::turning_function_share_swept(const Polygon_2d& P, const Polygon_2d& Q) {
+  Turning_function fP = checked_turning_function(P, 0);
+  Turning_function fQ = checked_turning_function(Q, 1);
+  if (fQ.breakpoints.size() > fP.breakpoints.size()) std::swap(fP, fQ);
+  if (fP.breakpoints.size() * fQ.breakpoints.size() < pruned_sweep_events) return 1.0;
+  const Grid_pass pass = rule_out_shifts(fP, fQ, jumps(fP), jumps(fQ));
+  return pass.candidates > pass.grid / 8 ? 1.0 : static_cast<double>(pass.candidates) / static_cast<double>(pass.grid);
 }
 
 Turning_distance_result testing::turning_function_distance_brute_force(const Polygon_2d& P, const Polygon_2d& Q) {

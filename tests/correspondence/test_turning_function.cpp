@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <list>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace polyblend;
@@ -63,6 +65,22 @@ Polygon_2d crowded_star_polygon(std::size_t n, std::mt19937& random) {
 Polygon_2d random_star_polygon(std::mt19937& random, std::size_t min_size = 3, std::size_t max_size = 40) {
   const std::size_t n = min_size + static_cast<std::size_t>(random() % (max_size - min_size + 1));
   return star_polygon(n, random);
+}
+
+// A smooth outline like a real one: a circle bent by harmonics 2..20 of
+// amplitude `roughness` / k with random phases, sampled at n angles, and
+// uneven steps between the samples.
+Polygon_2d smooth_outline(std::size_t n, double roughness, std::mt19937& random) {
+  std::vector<double> phase(21);
+  for (double& p : phase) p = 2.0 * pi * uniform(random);
+  Polygon_2d polygon;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = (static_cast<double>(k) + 0.5 * uniform(random)) * 2.0 * pi / static_cast<double>(n);
+    double radius = 1.0;
+    for (int h = 2; h <= 20; ++h) radius += roughness / h * std::cos(h * angle + phase[static_cast<std::size_t>(h)]);
+    polygon.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+  }
+  return polygon;
 }
 
 double twice_area(const Polygon_2d& polygon) {
@@ -511,4 +529,51 @@ TEST(TurningDistance, ErrorsNameTheShape) {
   } catch (const Invalid_input& e) {
     EXPECT_EQ(e.shape(), 0u);
   }
+}
+
+// Over 2^16 critical shifts the distance sweeps only the intervals of shifts
+// that a grid, evaluated by FFT, could not rule out; the full sweep over all
+// of them is the reference. Smooth outlines, rough ones, random stars, nearly
+// similar copies and crowded breakpoints, of 260 to 1,500 vertices.
+TEST(TurningDistance, GridPrunedSweepMatchesTheFullSweep) {
+  std::mt19937 random(18);
+  struct Pair {
+    Polygon_2d P, Q;
+    const char* kind;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t n : {300, 700, 1500}) {
+    for (double roughness : {0.05, 0.3, 0.8})
+      pairs.push_back({smooth_outline(n, roughness, random), smooth_outline(n - 40, roughness, random), "smooth"});
+    pairs.push_back({star_polygon(n, random), star_polygon(n + 17, random), "star"});
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Polygon_2d P = smooth_outline(600, 0.3, random);
+    Polygon_2d Q = P;
+    for (Point_2d& q : Q) q = {q.x + 1e-7 * (uniform(random) - 0.5), q.y + 1e-7 * (uniform(random) - 0.5)};
+    pairs.push_back({P, Q, "nearly similar"});
+  }
+  pairs.push_back({crowded_star_polygon(400, random), crowded_star_polygon(300, random), "crowded"});
+  std::size_t pruned = 0;
+  for (const Pair& pair : pairs) {
+    const Turning_distance_result fast = turning_function_distance_details(pair.P, pair.Q);
+    const Turning_distance_result full = polyblend::testing::turning_function_distance_full_sweep(pair.P, pair.Q);
+    const std::string name =
+        std::string(pair.kind) + " " + std::to_string(pair.P.size()) + " x " + std::to_string(pair.Q.size());
+    EXPECT_NEAR(fast.distance, full.distance, 1e-9) << name;
+    EXPECT_NEAR(turning_function_distance(pair.Q, pair.P), full.distance, 1e-9) << name;
+    EXPECT_NEAR(turning_function_distance_at(pair.P, pair.Q, fast.shift, fast.rotation), fast.distance, 1e-9) << name;
+    const double share = polyblend::testing::turning_function_share_swept(pair.P, pair.Q);
+    pruned += share < 0.01;
+    if (std::string(pair.kind) == "smooth") EXPECT_LT(share, 0.01) << name;
+  }
+  std::printf("[ info     ] %zu of %zu pairs swept under 1%% of the shifts\n", pruned, pairs.size());
+}
+
+// Below 2^16 critical shifts every shift is swept.
+TEST(TurningDistance, SmallPairsSweepEveryShift) {
+  std::mt19937 random(19);
+  EXPECT_EQ(polyblend::testing::turning_function_share_swept(smooth_outline(200, 0.3, random),
+                                                             smooth_outline(300, 0.3, random)),
+            1.0);
 }

@@ -101,6 +101,17 @@ namespace testing {
 /// of the `m n` critical shifts. `O(m n (m + n))` time.
 Turning_distance_result turning_function_distance_brute_force(const Polygon_2d& P, const Polygon_2d& Q);
 
+/// The sweep over all `m n` critical shifts, without the grid that rules
+/// most of them out (doc/turning_function.md): the exact reference the fast
+/// path is checked against on shapes too large for the brute force.
+Turning_distance_result turning_function_distance_full_sweep(const Polygon_2d& P, const Polygon_2d& Q);
+
+/// The share of the critical shifts that `turning_function_distance_details`
+/// sweeps: of the grid's intervals, those it could not rule out; 1 where it
+/// sweeps them all (fewer than 2^16 of them, or a grid that rules out too
+/// few).
+double turning_function_share_swept(const Polygon_2d& P, const Polygon_2d& Q);
+
 }  // namespace testing
 
 /// The objective for a given shift and rotation, without minimising:
