@@ -60,18 +60,21 @@ def main():
     lines += ["## Blending: one frame, hierarchical against linear", "",
               "`BM_blend`: the default (frame blend, fit placement, rounds hierarchy); `BM_blend_paper`: the "
               "paper's blend and placement on the same hierarchy; `BM_blend_greedy_hierarchy`: the default blend "
-              "on the greedy schedule's hierarchy (doc/hierarchy.md, Rounds):", "",
+              "on the greedy schedule's hierarchy (doc/hierarchy.md, Rounds); `BM_blend_relaxed`: the default "
+              "with ten relaxation steps (`--relax 10`, doc/blending.md):", "",
               "| set | triangles | blend (us) | paper's blend (us) | greedy hierarchy: triangles, blend (us) | "
-              "linear (us) | blend / linear | blend / greedy |", "|---|---|---|---|---|---|---|---|"]
+              "linear (us) | blend / linear | blend / greedy | relaxed (us) | relaxed / blend |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for name, b in sorted(results.items()):
         if not name.startswith("BM_blend/"):
             continue
         s = name.split("/", 1)[1]
         linear, paper = results["BM_linear_blend/" + s], results["BM_blend_paper/" + s]
-        greedy = results["BM_blend_greedy_hierarchy/" + s]
+        greedy, relaxed = results["BM_blend_greedy_hierarchy/" + s], results["BM_blend_relaxed/" + s]
         lines.append(f"| {s} | {int(b['triangles'])} | {microseconds(b):.2f} | {microseconds(paper):.2f} | "
                      f"{int(greedy['triangles'])}, {microseconds(greedy):.2f} | {microseconds(linear):.3f} | "
-                     f"{microseconds(b) / microseconds(linear):.0f}x | {microseconds(b) / microseconds(greedy):.2f}x |")
+                     f"{microseconds(b) / microseconds(linear):.0f}x | {microseconds(b) / microseconds(greedy):.2f}x | "
+                     f"{microseconds(relaxed):.1f} | {microseconds(relaxed) / microseconds(b):.1f}x |")
 
     lines += ["", "## Blending with self-intersection repair", "",
               "Frames that need no repair (the animation's simple frames), with repair off and on, and a "
@@ -141,15 +144,27 @@ def main():
         lines += ["", f"Fitted exponents: time ~ N^{fitted_exponent(scaling):.2f} with d_max given, "
                   f"N^{fitted_exponent(sorted(with_dmax.items())):.2f} with d_max included."]
 
-    turning = sorted((int(n.split("/")[1]), microseconds(b)) for n, b in results.items()
-                     if n.startswith("BM_turning_distance/"))
-    lines += ["", "## Turning-function distance", "", "| N (both polygons) | time (ms) |", "|---|---|"]
-    lines += [f"| {n} | {t / 1e3:.2f} |" for n, t in turning]
-    lines += ["", f"Fitted exponent: time ~ N^{fitted_exponent(turning):.2f} (the algorithm is "
-              "O(m n log(m n)) for m = n = N)."]
+    def by_size(prefix):
+        return {int(n.split("/")[1]): microseconds(b) for n, b in results.items() if n.startswith(prefix + "/")}
+
+    stars, coasts = by_size("BM_turning_distance"), by_size("BM_turning_distance_coastlines")
+    full = by_size("BM_turning_distance_coastlines_full_sweep")
+    lines += ["", "## Turning-function distance", "",
+              "`BM_turning_distance`: two random stars of N vertices (radii from 0.3 to 1, their turns summing to "
+              "hundreds of radians); `BM_turning_distance_coastlines`: Canada against Greenland resampled to N "
+              "vertices, and `BM_turning_distance_coastlines_full_sweep` the same pair swept over all N^2 critical "
+              "shifts, the reference (doc/turning_function.md):", "",
+              "| N (both polygons) | stars (ms) | coastlines (ms) | coastlines, full sweep (ms) | full / grid |",
+              "|---|---|---|---|---|"]
+    for n in sorted(set(stars) | set(coasts)):
+        cell = lambda d: f"{d[n] / 1e3:.2f}" if n in d else ""
+        ratio = f"{full[n] / coasts[n]:.0f}x" if n in full and n in coasts else ""
+        lines.append(f"| {n} | {cell(stars)} | {cell(coasts)} | {cell(full)} | {ratio} |")
+    lines += ["", f"Fitted exponent of the stars: time ~ N^{fitted_exponent(sorted(stars.items())):.2f}; of the "
+              f"coastlines: N^{fitted_exponent(sorted(coasts.items())):.2f}."]
 
     lines += ["", "## d_max on resampled copies", "",
-              "d_max (the largest turning-function distance of the inputs, paper 5.2) costs "
+              "d_max (the largest turning-function distance of the inputs, paper 5.2) costs up to "
               "O(m n log(m n)) per pair, so large shapes are measured on copies resampled by arc "
               "length (`d_max_resample_size`, default 4000). How the size changes d_max and the "
               "hierarchy (size restriction on, `bench/dmax_resampling`; `none` = the full shapes):", ""]
