@@ -473,8 +473,12 @@ double best_critical_shift(const Turning_function& P, const Turning_function& Q,
 
 using Spectrum = std::vector<std::complex<double>>;
 
-// The buffers of the grid, kept per thread: a distance on a large grid would
-// otherwise spend more time having fresh memory mapped than computing.
+// The buffers of the grid. Grids up to `kept_grid` shifts (those of d_max on
+// its resampled copies, and of outlines up to 20,000 vertices) keep theirs
+// per thread, some 24 MB at most: a distance would otherwise spend more time
+// having fresh memory mapped than computing. Larger grids free theirs.
+constexpr std::size_t kept_grid = std::size_t(1) << 18;
+
 struct Grid_workspace {
   Eigen::FFT<double> fft;
   std::size_t kernel_grid = 0;
@@ -620,9 +624,8 @@ struct Grid_bounds {
 };
 
 Grid_bounds grid_bounds(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
-                        const std::vector<double>& e, std::size_t grid) {
+                        const std::vector<double>& e, std::size_t grid, Grid_workspace& w) {
   const double h = 1.0 / static_cast<double>(grid);
-  thread_local Grid_workspace w;
   if (w.kernel_grid != grid) {
     w.scratch.resize(grid);
     for (std::size_t k = 0; k < grid; ++k) {
@@ -704,8 +707,10 @@ Grid_pass rule_out_shifts(const Turning_function& P, const Turning_function& Q, 
   const std::size_t m = P.breakpoints.size(), n = Q.breakpoints.size();
   Grid_pass pass;
   while (pass.grid < 4 * (m + n)) pass.grid *= 2;
+  thread_local Grid_workspace kept;
   for (;;) {
-    pass.bounds = grid_bounds(P, Q, d, e, pass.grid);
+    Grid_workspace freed;
+    pass.bounds = grid_bounds(P, Q, d, e, pass.grid, pass.grid <= kept_grid ? kept : freed);
     pass.best = moments_at(P, Q, pass.bounds.best_shift).spread;
     pass.candidates = 0;
     for (double lower : pass.bounds.lower) pass.candidates += lower <= pass.best;
