@@ -9,6 +9,8 @@
 //   void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 //   void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
 //   void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+//   std::vector<double> frame_needing_repair(const Numeric_hierarchy&);
+//   void repair_needed_frame(benchmark::State&, const Numeric_hierarchy&, const std::vector<double>&);
 //   } }
 //   benchmark::RegisterBenchmark("blend/<set>", polyblend::bench::blend_frame, std::cref(h));
 #include <polyblend/base/check_simple.h>
@@ -104,6 +106,23 @@ void simple_blend_frame(benchmark::State& state, const Numeric_hierarchy& h, boo
 /// A frame that needs repair: equal weights.
 void repaired_blend_frame(benchmark::State& state, const Numeric_hierarchy& h) {
   const std::array<std::vector<double>, 1> frames = {std::vector<double>(h.shape_count(), 1.0)};
+  run_blend_frames(state, h, false, frames, Blender_options{true});
+}
+
+/// The weights of the first frame of a 101-frame morph through the shapes
+/// whose plain blend is not simple; empty if every frame is.
+std::vector<double> frame_needing_repair(const Numeric_hierarchy& h) {
+  Blender plain(h);
+  for (std::size_t k = 0; k < 101; ++k) {
+    std::vector<double> w = morph_through_shapes(h.shape_count(), k, 101);
+    if (!check_simple(plain.blend(w)).simple) return w;
+  }
+  return {};
+}
+
+/// That frame with repair on: what a frame of the morph costs when it needs repair.
+void repair_needed_frame(benchmark::State& state, const Numeric_hierarchy& h, const std::vector<double>& weights) {
+  const std::array<std::vector<double>, 1> frames = {weights};
   run_blend_frames(state, h, false, frames, Blender_options{true});
 }
 

@@ -22,6 +22,8 @@ void linear_blend_frame(benchmark::State&, const Numeric_hierarchy&);
 void morph_frame(benchmark::State&, const Numeric_hierarchy&);
 void simple_blend_frame(benchmark::State&, const Numeric_hierarchy&, bool repair);
 void repaired_blend_frame(benchmark::State&, const Numeric_hierarchy&);
+std::vector<double> frame_needing_repair(const Numeric_hierarchy&);
+void repair_needed_frame(benchmark::State&, const Numeric_hierarchy&, const std::vector<double>&);
 void d_max(benchmark::State&, const std::vector<std::string>& files);
 void construct_given_d_max(benchmark::State&, const std::vector<std::string>& files);
 void verify(benchmark::State&, const std::vector<std::string>& files);
@@ -113,6 +115,9 @@ void register_corpus_benchmarks() {
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_morph_frame/" + name).c_str(), morph_frame, std::cref(h))
         ->Unit(benchmark::kMicrosecond);
+    if (const std::vector<double> w = frame_needing_repair(h); !w.empty())
+      benchmark::RegisterBenchmark(("BM_repair_needed/" + name).c_str(), repair_needed_frame, std::cref(h), w)
+          ->Unit(benchmark::kMicrosecond);
   }
 }
 

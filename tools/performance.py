@@ -78,17 +78,22 @@ def main():
 
     lines += ["", "## Blending with self-intersection repair", "",
               "Frames that need no repair (the animation's simple frames), with repair off and on, and a "
-              "frame that needs it (equal weights), in the same run:", "",
-              "| set | plain (us) | repair, idle (us) | ratio | equal weights, repaired (us) |",
-              "|---|---|---|---|---|"]
+              "frame that needs it (equal weights), in the same run; `BM_repair_needed`: the first frame of the "
+              "101-frame morph through the shapes whose plain blend is not simple, repaired (sets with such a "
+              "frame):", "",
+              "| set | plain (us) | repair, idle (us) | ratio | equal weights, repaired (us) | "
+              "a morph frame that needs repair (us) |",
+              "|---|---|---|---|---|---|"]
     for name, b in sorted(results.items()):
         if not name.startswith("BM_blend_simple_frames/"):
             continue
         s = name.split("/", 1)[1]
         idle = results["BM_blend_repair_idle/" + s]
         needed = results["BM_blend_repair_equal_weights/" + s]
+        morph = results.get("BM_repair_needed/" + s)
         lines.append(f"| {s} | {microseconds(b):.2f} | {microseconds(idle):.2f} | "
-                     f"{microseconds(idle) / microseconds(b):.1f}x | {microseconds(needed):.0f} |")
+                     f"{microseconds(idle) / microseconds(b):.1f}x | {microseconds(needed):.0f} | "
+                     f"{f'{microseconds(morph):.0f}' if morph else 'none needs it'} |")
 
     lines += ["", "## Construction", "",
               "`BM_construct` with the size restriction (d_max included: the largest turning-function "
