@@ -464,11 +464,12 @@ double best_critical_shift(const Turning_function& P, const Turning_function& Q,
 // first moment kept. The spreading adds to the B term exactly half the
 // variance of the spread positions (B'' = 1), which is subtracted, except
 // for pairs whose tau lies within 2 / G of the grid shift (where B has its
-// kink): their error is at most (2 / G + 1 / G^2) |c|, and their sum of |c|
-// is bounded by one more correlation, of the jumps' magnitudes binned.
-// Between two grid shifts, A lies at least (1 / 4G) sum |c| (over the pairs
-// between them) below its chord and -M^2 is concave, so F is at least the
-// smaller end value less that much. Only the intervals whose bound can beat
+// kink): B is 1/2-Lipschitz, so their error is at most
+// (1 / (2 sqrt 2 G) + 1 / (4 G^2)) |c|, and their sum of |c| is bounded by
+// one more correlation, of the jumps' magnitudes binned. Between two grid
+// shifts, A lies at most (1 / 4G) sum |c| (over the pairs between them)
+// below its chord and -M^2 is concave, so F is at least the smaller end
+// value less that much. Only the intervals whose bound can beat
 // the objective at the best grid shift are swept exactly.
 
 using Spectrum = std::vector<std::complex<double>>;
@@ -673,7 +674,7 @@ Grid_bounds grid_bounds(const Turning_function& P, const Turning_function& Q, co
     const double area = a0 + slope0 * t + poly - b_term;
     const double mean = at_zero.mean + two_pi * t;
     value[k] = area - mean * mean;
-    error[k] = (0.36 * h + 0.25 * h * h) * 2.0 * near[cell] + margin;
+    error[k] = (0.36 * h + 0.25 * h * h) * 2.0 * near[cell] + margin;  // 0.36 > 1 / (2 sqrt 2)
   }
   // The end t = 1 stands for 0 a lap later; its value is F(0) (F has period 1).
   Grid_bounds out;

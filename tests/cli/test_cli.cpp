@@ -225,6 +225,24 @@ TEST_F(Cli, BlendRefusesBadWeights) {
   EXPECT_TRUE(contains(r.output, "unknown output format")) << r.output;
 }
 
+// --relax N relaxes the blend: the output moves, stays the same for the same
+// input, still gives a shape exactly at its own weight; a negative count is refused.
+TEST_F(Cli, RelaxMovesTheBlendAndRefusesNegativeSteps) {
+  const std::string shapes = bird + " " + donkey;
+  ASSERT_EQ(run("blend " + shapes + " -w 0.5,0.5 -o " + path("plain.poly")).code, 0);
+  for (const char* name : {"relaxed.poly", "again.poly"}) {
+    const Outcome r = run("blend " + shapes + " -w 0.5,0.5 --relax 10 -o " + path(name));
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  EXPECT_NE(polyblend::read_poly(path("relaxed.poly")), polyblend::read_poly(path("plain.poly")));
+  EXPECT_EQ(polyblend::read_poly(path("relaxed.poly")), polyblend::read_poly(path("again.poly")));
+  ASSERT_EQ(run("blend " + shapes + " -w 1,0 --relax 10 -o " + path("one.poly")).code, 0);
+  EXPECT_EQ(polyblend::read_poly(path("one.poly")), polyblend::read_poly(bird));
+  const Outcome negative = run("blend " + shapes + " --relax -1 -o " + path("bad.poly"));
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_TRUE(contains(negative.output, "--relax")) << negative.output;
+}
+
 TEST_F(Cli, DistanceAndStats) {
   const Outcome same = run("distance " + bird + " " + bird);
   ASSERT_EQ(same.code, 0);
