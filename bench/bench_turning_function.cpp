@@ -71,19 +71,50 @@ void BM_turning_distance_coastlines_full_sweep(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n * n), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// d_max of `count` stars of 250 vertices on one thread: every pair up to
-// exact_d_max_shapes shapes, then two sweeps of count - 1 distances each.
+// Counters of a d_max search: the pairs measured of all pairs, and 1 if the
+// bounds ruled out every other pair (the value is then the largest distance).
+void count_search(benchmark::State& state, const std::vector<polyblend::Polygon_2d>& shapes) {
+  const auto search = polyblend::largest_turning_distance_details(shapes, 4000, 1);
+  const double count = static_cast<double>(shapes.size());
+  state.counters["shapes"] = count;
+  state.counters["measured"] = static_cast<double>(search.measured);
+  state.counters["pairs"] = count * (count - 1) / 2;
+  state.counters["exact"] = search.exact ? 1.0 : 0.0;
+}
+
+// d_max of `count` unrelated stars of 250 vertices on one thread: their
+// distances are all alike, so the bounds rule out few pairs and the budget
+// decides what is measured.
 void BM_d_max(benchmark::State& state) {
   const std::size_t count = static_cast<std::size_t>(state.range(0));
   std::vector<polyblend::Polygon_2d> shapes;
   for (std::size_t s = 0; s < count; ++s) shapes.push_back(bench_star_polygon(250, static_cast<std::uint32_t>(s + 1)));
   for (auto _ : state) benchmark::DoNotOptimize(polyblend::largest_turning_distance(shapes, 4000, 1));
-  state.counters["shapes"] = static_cast<double>(count);
+  count_search(state, shapes);
+}
+
+// d_max of `count` variations of four stars of 250 vertices (every radius
+// moved by up to 2%), as a morph through a family of outlines has them.
+void BM_d_max_family(benchmark::State& state) {
+  const std::size_t count = static_cast<std::size_t>(state.range(0));
+  std::mt19937 random(7);
+  std::vector<polyblend::Polygon_2d> shapes;
+  for (std::size_t s = 0; s < count; ++s) {
+    polyblend::Polygon_2d shape = bench_star_polygon(250, static_cast<std::uint32_t>(s % 4 + 1));
+    for (polyblend::Point_2d& p : shape) {
+      const double scale = 1.0 + 0.02 * (static_cast<double>(random()) / 4294967296.0 - 0.5);
+      p = {p.x * scale, p.y * scale};
+    }
+    shapes.push_back(shape);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(polyblend::largest_turning_distance(shapes, 4000, 1));
+  count_search(state, shapes);
 }
 
 }  // namespace
 
 BENCHMARK(BM_d_max)->Arg(4)->Arg(16)->Arg(17)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_d_max_family)->Arg(16)->Arg(64)->Arg(160)->Arg(256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_turning_distance)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_turning_distance_coastlines)->Arg(1000)->Arg(4000)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_turning_distance_coastlines_full_sweep)

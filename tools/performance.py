@@ -168,6 +168,27 @@ def main():
     lines += ["", f"Fitted exponent of the stars: time ~ N^{fitted_exponent(sorted(stars.items())):.2f}; of the "
               f"coastlines: N^{fitted_exponent(sorted(coasts.items())):.2f}."]
 
+    lines += ["", "## d_max of many shapes", "",
+              "d_max measures three pivot shapes against all, then the pairs that the pivots' triangle "
+              "inequalities and composed-shift bounds leave, the most promising first, within a budget of "
+              "max(120, shapes) pairs (doc/hierarchy.md). `BM_d_max`: unrelated random stars of 250 vertices, "
+              "whose distances are all alike, so the bounds rule out few pairs; `BM_d_max_family`: variations "
+              "of four such stars (every radius moved by up to 2%), as a morph through a family of outlines "
+              "has them. *exact*: the bounds ruled out every pair not measured, so the value is the largest "
+              "distance of all pairs (else at least half of it); one thread:", "",
+              "| shapes | pairs | unrelated (ms) | measured | exact | family (ms) | measured | exact |",
+              "|---|---|---|---|---|---|---|---|"]
+    def searches(prefix):
+        return {int(name.split("/")[1]): b for name, b in results.items() if name.startswith(prefix + "/")}
+    unrelated, family = searches("BM_d_max"), searches("BM_d_max_family")
+    for n in sorted(set(unrelated) | set(family)):
+        def cells(d):
+            if n not in d:
+                return ["", "", ""]
+            b = d[n]
+            return [f"{microseconds(b) / 1e3:.0f}", f"{b['measured']:.0f}", "yes" if b["exact"] else "no"]
+        lines.append(f"| {n} | {n * (n - 1) // 2} | " + " | ".join(cells(unrelated) + cells(family)) + " |")
+
     lines += ["", "## d_max on resampled copies", "",
               "d_max (the largest turning-function distance of the inputs, paper 5.2) costs up to "
               "O(m n log(m n)) per pair, so large shapes are measured on copies resampled by arc "

@@ -813,6 +813,13 @@ Turning_distance_result testing::turning_function_distance_brute_force(const Pol
   return best;
 }
 
+double turning_function_distance_at(const Turning_function& P, const Turning_function& Q, double shift) {
+  if (!(shift >= 0.0 && shift < 1.0))
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "turning_function_distance_at: the shift must be in [0, 1)");
+  return result_at(P, Q, shift).distance;
+}
+
 double turning_function_distance_at(const Polygon_2d& P, const Polygon_2d& Q, double shift, double rotation) {
   if (!std::isfinite(shift) || !std::isfinite(rotation))
     throw Invalid_input(Invalid_input::npos, Invalid_input::npos,

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <string>
 #include <thread>
 #include <utility>
@@ -59,50 +60,151 @@ Polygon_2d measured_copy(const Polygon_2d& shape, std::size_t index, std::size_t
                           " vertices would take hours; give d_max (--dmax), or resample the shapes first");
 }
 
-// The largest distance from shape `from` to each of `copies`, its pairs
-// shared among `workers` threads (the calling one included); the index of
-// the farthest shape too.
-std::pair<double, std::size_t> farthest_from(const std::vector<Polygon_2d>& copies, std::size_t from,
-                                             std::size_t workers) {
-  std::vector<double> distance(copies.size(), 0.0);
-  const auto measure_every = [&](std::size_t first) {
-    for (std::size_t k = first; k < copies.size(); k += workers)
-      // In the order of the pairs of the exact rule: the distance is symmetric, its rounding is not.
-      if (k != from) distance[k] = turning_function_distance(copies[std::min(from, k)], copies[std::max(from, k)]);
-  };
-  run_on_threads(workers, measure_every);
-  const std::size_t far =
-      static_cast<std::size_t>(std::max_element(distance.begin(), distance.end()) - distance.begin());
-  return {distance[far], far};
+// The distances of every copy from one pivot, and the shift of each copy
+// against it (Turning_distance_result::shift, with the copy as P).
+struct Pivot_row {
+  std::vector<double> distance, shift;
+};
+
+Pivot_row row_from(const std::vector<Polygon_2d>& copies, std::size_t pivot, std::size_t workers) {
+  Pivot_row row{std::vector<double>(copies.size(), 0.0), std::vector<double>(copies.size(), 0.0)};
+  run_on_threads(workers, [&](std::size_t first) {
+    for (std::size_t k = first; k < copies.size(); k += workers) {
+      if (k == pivot) continue;
+      // In the order of the pairs of every other distance: the distance is symmetric, its rounding is not.
+      const Turning_distance_result r =
+          turning_function_distance_details(copies[std::min(k, pivot)], copies[std::max(k, pivot)]);
+      row.distance[k] = r.distance;
+      // Moving P's start by t against Q is moving Q's by 1 - t against P.
+      row.shift[k] = k < pivot ? r.shift : (r.shift > 0 ? 1.0 - r.shift : 0.0);
+    }
+  });
+  return row;
+}
+
+// Whether a pair whose distance is at most `bound` may still beat `best`:
+// the bounds and the distances are each rounded, so a tie within a
+// billionth counts as a possible win.
+bool may_exceed(double bound, double best) { return bound * (1 + 1e-9) + 1e-12 > best; }
+
+struct Candidate {
+  double bound;
+  std::size_t a, b;
+};
+
+// The pairs that no pivot row holds and whose triangle inequality through
+// some pivot allows more than `best`, by that bound, the largest first (ties
+// in pair order).
+std::vector<Candidate> candidates(std::size_t count, const std::vector<std::size_t>& pivots,
+                                  const std::vector<Pivot_row>& rows, double best) {
+  std::vector<unsigned char> is_pivot(count, 0);
+  for (std::size_t p : pivots) is_pivot[p] = 1;
+  std::vector<Candidate> out;
+  for (std::size_t a = 0; a < count; ++a)
+    for (std::size_t b = a + 1; b < count; ++b) {
+      if (is_pivot[a] || is_pivot[b]) continue;
+      double bound = std::numeric_limits<double>::infinity();
+      for (const Pivot_row& row : rows) bound = std::min(bound, row.distance[a] + row.distance[b]);
+      if (may_exceed(bound, best)) out.push_back({bound, a, b});
+    }
+  std::sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) {
+    return x.bound != y.bound ? x.bound > y.bound : std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b);
+  });
+  return out;
+}
+
+// A second upper bound on d(a, b), at about a hundredth of its cost: the
+// objective at the shift that the pivots compose (a aligned to a pivot,
+// the pivot to b), the smallest over the pivots, which is at least the
+// minimum over all shifts.
+double composed_shift_bound(const std::vector<Turning_function>& functions, const std::vector<Pivot_row>& rows,
+                            std::size_t a, std::size_t b) {
+  double bound = std::numeric_limits<double>::infinity();
+  for (const Pivot_row& row : rows) {
+    double shift = row.shift[a] - row.shift[b];
+    if (shift < 0) shift += 1.0;
+    if (shift >= 1.0) shift = 0.0;
+    bound = std::min(bound, turning_function_distance_at(functions[a], functions[b], shift));
+  }
+  return bound;
 }
 
 }  // namespace
 
-// Every pair up to `exact_d_max_shapes` shapes; beyond, two sweeps, each
-// linear in the shape count: the farthest shape a from shape 0, then the
-// largest distance from a. The turning distance is a metric (Arkin et al.
-// 1991), so for any pair (b, c), d(b, c) <= d(b, a) + d(a, c) <= 2 max_x d(a, x)
-// (the triangle inequality through a): the sweeps give at least half of the
-// largest distance, and never more than it.
-double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size, std::size_t threads) {
+// Three pivot rows, then the pairs their triangle bounds leave, the largest
+// bound first, in batches of a fixed size (so that what is measured does not
+// depend on the thread count): each pair's composed-shift bound, then the
+// distance of those whose bounds may still beat the largest distance found,
+// until none can or a budget (of pairs measured, or bounded) is spent. The first two pivots are shape 0
+// and the shape farthest from it; the third the farthest from both. The
+// turning distance is a metric (Arkin et al. 1991): without the budget the
+// result is the largest distance of every pair; with it, still at least
+// max_x d(p, x) >= half of it, p the second pivot, since d(b, c) <= d(b, p) +
+// d(p, c) for every pair.
+Largest_turning_distance_details largest_turning_distance_details(const std::vector<Polygon_2d>& shapes,
+                                                                  std::size_t resample_size, std::size_t threads) {
   std::vector<Polygon_2d> copies;
   for (std::size_t s = 0; s < shapes.size(); ++s) copies.push_back(measured_copy(shapes[s], s, resample_size));
+  Largest_turning_distance_details search;
+  const std::size_t count = copies.size();
+  if (count < 2) return search;
   const std::size_t allowed = threads > 0 ? threads : std::thread::hardware_concurrency();
-  if (copies.size() > exact_d_max_shapes) {
-    const std::size_t workers = std::max<std::size_t>(1, std::min(allowed, copies.size()));
-    return farthest_from(copies, farthest_from(copies, 0, workers).second, workers).first;
+  const std::size_t workers = std::max<std::size_t>(1, std::min(allowed, count));
+  std::vector<std::size_t> pivots{0};
+  std::vector<Pivot_row> rows{row_from(copies, 0, workers)};
+  const auto farthest = [&](const std::vector<double>& from) {
+    return static_cast<std::size_t>(std::max_element(from.begin(), from.end()) - from.begin());
+  };
+  pivots.push_back(farthest(rows[0].distance));
+  rows.push_back(row_from(copies, pivots[1], workers));
+  if (count > 3) {
+    std::vector<double> nearest(count);
+    for (std::size_t k = 0; k < count; ++k) nearest[k] = std::min(rows[0].distance[k], rows[1].distance[k]);
+    pivots.push_back(farthest(nearest));
+    rows.push_back(row_from(copies, pivots[2], workers));
   }
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t a = 0; a < copies.size(); ++a)
-    for (std::size_t b = a + 1; b < copies.size(); ++b) pairs.push_back({a, b});
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(allowed, pairs.size()));
-  std::vector<double> largest(workers, 0.0);
+  for (const Pivot_row& row : rows)
+    search.d_max = std::max(search.d_max, *std::max_element(row.distance.begin(), row.distance.end()));
+  search.measured = pivots.size() * (count - 1) - pivots.size() * (pivots.size() - 1) / 2;
+
+  const std::vector<Candidate> left = candidates(count, pivots, rows, search.d_max);
+  std::vector<Turning_function> functions(count);
   run_on_threads(workers, [&](std::size_t first) {
-    for (std::size_t k = first; k < pairs.size(); k += workers)
-      largest[first] =
-          std::max(largest[first], turning_function_distance(copies[pairs[k].first], copies[pairs[k].second]));
+    for (std::size_t k = first; k < count; k += workers) functions[k] = turning_function(copies[k]);
   });
-  return *std::max_element(largest.begin(), largest.end());
+  const std::size_t budget = std::max(exact_d_max_shapes * (exact_d_max_shapes - 1) / 2, count);
+  const std::size_t bound_budget = 32 * budget;
+  constexpr std::size_t batch = 16;
+  std::vector<double> value(batch);
+  std::size_t next = 0, bounded = 0, measured = 0;
+  for (; next < left.size() && may_exceed(left[next].bound, search.d_max); next += batch) {
+    const std::size_t size = std::min(batch, left.size() - next);
+    if (bounded + size > bound_budget) break;
+    bounded += size;
+    const std::size_t lanes = std::min(workers, size);
+    run_on_threads(lanes, [&](std::size_t first) {
+      for (std::size_t i = first; i < size; i += lanes)
+        value[i] = composed_shift_bound(functions, rows, left[next + i].a, left[next + i].b);
+    });
+    std::vector<std::size_t> open;
+    for (std::size_t i = 0; i < size; ++i)
+      if (may_exceed(value[i], search.d_max)) open.push_back(next + i);
+    if (measured + open.size() > budget) break;
+    measured += open.size();
+    run_on_threads(std::min(workers, std::max<std::size_t>(open.size(), 1)), [&](std::size_t first) {
+      const std::size_t step = std::min(workers, std::max<std::size_t>(open.size(), 1));
+      for (std::size_t i = first; i < open.size(); i += step)
+        value[i] = turning_function_distance(copies[left[open[i]].a], copies[left[open[i]].b]);
+    });
+    for (std::size_t i = 0; i < open.size(); ++i) search.d_max = std::max(search.d_max, value[i]);
+  }
+  search.measured += measured;
+  search.exact = next >= left.size() || !may_exceed(left[next].bound, search.d_max);
+  return search;
+}
+
+double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size, std::size_t threads) {
+  return largest_turning_distance_details(shapes, resample_size, threads).d_max;
 }
 
 }  // namespace polyblend

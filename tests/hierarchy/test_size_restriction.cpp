@@ -123,25 +123,55 @@ double largest_of_every_pair(const std::vector<Polygon_2d>& shapes) {
 
 }  // namespace
 
-// Up to exact_d_max_shapes shapes, d_max is the largest distance of every
-// pair; beyond, the two linear sweeps give at least half of it and never
-// more, whatever the thread count.
-TEST(Size_restriction, DmaxOfManyShapesIsWithinAFactorOfTwo) {
+// d_max is the largest distance of every pair whenever the search says its
+// bounds ruled out every pair it did not measure, always up to
+// exact_d_max_shapes shapes; else at least half of it and never more. The
+// same pairs are measured whatever the thread count.
+TEST(Size_restriction, DmaxIsTheLargestDistanceWhereTheBoundsAllowAndNeverBelowHalf) {
   CGAL::Random random(5);
-  for (const std::size_t count : {std::size_t{2}, exact_d_max_shapes, exact_d_max_shapes + 1, std::size_t{40}}) {
+  for (const std::size_t count :
+       {std::size_t{2}, std::size_t{3}, std::size_t{4}, exact_d_max_shapes, exact_d_max_shapes + 1, std::size_t{40}}) {
     for (int trial = 0; trial < 3; ++trial) {
       std::vector<Polygon_2d> shapes;
       for (std::size_t s = 0; s < count; ++s) shapes.push_back(star(5 + random.get_int(0, 20), random));
-      const double exact = largest_of_every_pair(shapes), d_max = largest_turning_distance(shapes, 4000, 1);
-      EXPECT_EQ(largest_turning_distance(shapes, 4000, 3), d_max) << count;
-      if (count <= exact_d_max_shapes) {
-        EXPECT_EQ(d_max, exact) << count;
+      const double exact = largest_of_every_pair(shapes);
+      const auto search = polyblend::largest_turning_distance_details(shapes, 4000, 1);
+      const auto threaded = polyblend::largest_turning_distance_details(shapes, 4000, 3);
+      EXPECT_EQ(threaded.d_max, search.d_max) << count;
+      EXPECT_EQ(threaded.measured, search.measured) << count;
+      EXPECT_EQ(largest_turning_distance(shapes, 4000, 1), search.d_max) << count;
+      EXPECT_LE(search.measured, count * (count - 1) / 2) << count;
+      if (count <= exact_d_max_shapes) EXPECT_TRUE(search.exact) << count;
+      if (search.exact) {
+        EXPECT_EQ(search.d_max, exact) << count;
       } else {
-        EXPECT_LE(d_max, exact) << count;
-        EXPECT_GE(d_max, exact / 2) << count;
+        EXPECT_LE(search.d_max, exact) << count;
+        EXPECT_GE(search.d_max, exact / 2) << count;
       }
     }
   }
+}
+
+// Many variations of a few shapes, as in a morph through a family of
+// outlines: the pivots' bounds rule out most pairs, and d_max is still the
+// largest distance of every pair.
+TEST(Size_restriction, DmaxOfAFamilyOfShapesMeasuresFewPairs) {
+  CGAL::Random random(11);
+  std::vector<Polygon_2d> parents;
+  for (int p = 0; p < 3; ++p) parents.push_back(star(24, random));
+  std::vector<Polygon_2d> shapes;
+  for (std::size_t s = 0; s < 60; ++s) {
+    Polygon_2d shape = parents[s % parents.size()];
+    for (Point_2d& q : shape) {
+      const double scale = 1.0 + 0.02 * (random.get_double() - 0.5);
+      q = {q.x * scale, q.y * scale};
+    }
+    shapes.push_back(shape);
+  }
+  const auto search = polyblend::largest_turning_distance_details(shapes, 4000, 2);
+  EXPECT_TRUE(search.exact);
+  EXPECT_EQ(search.d_max, largest_of_every_pair(shapes));
+  EXPECT_LT(search.measured, shapes.size() * (shapes.size() - 1) / 2 / 5) << search.measured;
 }
 
 // A comb of thin teeth folds back when resampled coarsely: finer copies are

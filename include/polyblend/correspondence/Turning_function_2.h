@@ -121,6 +121,11 @@ double turning_function_share_swept(const Polygon_2d& P, const Polygon_2d& Q);
 /// polygon that `turning_function` refuses.
 double turning_function_distance_at(const Polygon_2d& P, const Polygon_2d& Q, double shift, double rotation);
 
+/// The objective at a given shift, minimised over the rotation only:
+/// at least the turning-function distance of the polygons whose turning
+/// functions `P` and `Q` are, in `O(m + n)`. `shift` in `[0, 1)`.
+double turning_function_distance_at(const Turning_function& P, const Turning_function& Q, double shift);
+
 /// The turning-function distance between two ranges of points of any type;
 /// `to_point_2d(p)` converts a point of the ranges to a Point_2d.
 template <class Range, class ToPoint>

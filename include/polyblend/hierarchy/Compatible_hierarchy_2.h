@@ -165,14 +165,28 @@ class Compatible_hierarchy_2 {
 
 /// The largest turning-function distance between two of `shapes` (0 for one
 /// shape), on copies resampled to `resample_size` vertices where larger
-/// (Compatible_hierarchy_options::d_max_resample_size). Over every pair for
-/// up to exact_d_max_shapes shapes; beyond, in time linear in the shape
-/// count, a value between half the largest distance and the largest.
+/// (Compatible_hierarchy_options::d_max_resample_size). Three pivot shapes
+/// are measured against all, and the triangle inequality and a cheap
+/// objective bound rule out most of the other pairs (doc/hierarchy.md); of
+/// those left, at most max(120, the shape count) are measured, the most
+/// promising first. The result is the largest distance of every pair unless
+/// that budget runs out, and then still at least half of it.
 /// The pairs are computed on up to `threads` threads, the calling one
 /// included (0: std::thread::hardware_concurrency()); the result does not
 /// depend on how many.
 double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size_t resample_size,
                                 std::size_t threads = 0);
+
+/// What largest_turning_distance found, and what it measured to find it.
+struct Largest_turning_distance_details {
+  double d_max = 0.0;        ///< the value of largest_turning_distance
+  std::size_t measured = 0;  ///< the pairs whose distance was computed
+  bool exact = true;         ///< the bounds ruled out every pair not measured
+};
+
+/// largest_turning_distance, with what it measured.
+Largest_turning_distance_details largest_turning_distance_details(const std::vector<Polygon_2d>& shapes,
+                                                                  std::size_t resample_size, std::size_t threads = 0);
 
 /// Throws Invalid_input unless every shape is a simple polygon with at least
 /// 3 vertices, finite coordinates, no repeated vertex and nonzero area, and
