@@ -169,9 +169,9 @@ def main():
               f"coastlines: N^{fitted_exponent(sorted(coasts.items())):.2f}."]
 
     lines += ["", "## d_max of many shapes", "",
-              "d_max measures three pivot shapes against all, then the pairs that the pivots' triangle "
-              "inequalities and composed-shift bounds leave, the most promising first, within a budget of "
-              "max(120, shapes) pairs (doc/hierarchy.md). `BM_d_max`: unrelated random stars of 250 vertices, "
+              "Beyond 16 shapes, d_max measures three pivot shapes against all, then the pairs that the pivots' "
+              "triangle inequalities and composed-shift bounds leave, the most promising first, within a budget "
+              "of max(120, shapes) pairs (doc/hierarchy.md). `BM_d_max`: unrelated random stars of 250 vertices, "
               "whose distances are all alike, so the bounds rule out few pairs; `BM_d_max_family`: variations "
               "of four such stars (every radius moved by up to 2%), as a morph through a family of outlines "
               "has them. *exact*: the bounds ruled out every pair not measured, so the value is the largest "

@@ -66,26 +66,38 @@ struct Pivot_row {
   std::vector<double> distance, shift;
 };
 
-Pivot_row row_from(const std::vector<Polygon_2d>& copies, std::size_t pivot, std::size_t workers) {
+// The row of `pivot`, whose distances from the earlier pivots their rows
+// already hold (the same pair in the same order, so the same value).
+Pivot_row row_from(const std::vector<Polygon_2d>& copies, std::size_t pivot, const std::vector<std::size_t>& pivots,
+                   const std::vector<Pivot_row>& rows, std::size_t workers) {
   Pivot_row row{std::vector<double>(copies.size(), 0.0), std::vector<double>(copies.size(), 0.0)};
+  std::vector<unsigned char> known(copies.size(), 0);
+  known[pivot] = 1;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const std::size_t earlier = pivots[r];
+    known[earlier] = 1;
+    row.distance[earlier] = rows[r].distance[pivot];
+    // Moving P's start by t against Q is moving Q's by 1 - t against P.
+    row.shift[earlier] = rows[r].shift[pivot] > 0 ? 1.0 - rows[r].shift[pivot] : 0.0;
+  }
+  if (std::find(known.begin(), known.end(), 0) == known.end()) return row;
   run_on_threads(workers, [&](std::size_t first) {
     for (std::size_t k = first; k < copies.size(); k += workers) {
-      if (k == pivot) continue;
+      if (known[k]) continue;
       // In the order of the pairs of every other distance: the distance is symmetric, its rounding is not.
       const Turning_distance_result r =
           turning_function_distance_details(copies[std::min(k, pivot)], copies[std::max(k, pivot)]);
       row.distance[k] = r.distance;
-      // Moving P's start by t against Q is moving Q's by 1 - t against P.
       row.shift[k] = k < pivot ? r.shift : (r.shift > 0 ? 1.0 - r.shift : 0.0);
     }
   });
   return row;
 }
 
-// Whether a pair whose distance is at most `bound` may still beat `best`:
-// the bounds and the distances are each rounded, so a tie within a
-// billionth counts as a possible win.
-bool may_exceed(double bound, double best) { return bound * (1 + 1e-9) + 1e-12 > best; }
+// Whether a pair whose distance is at most `bound` can beat `best` by more
+// than the rounding of the distances and the bounds: a billionth, and 1e-12
+// for distances near 0 (similar copies are about 1e-8 apart).
+bool may_exceed(double bound, double best) { return bound > best * (1 + 1e-9) + 1e-12; }
 
 struct Candidate {
   double bound;
@@ -129,18 +141,35 @@ double composed_shift_bound(const std::vector<Turning_function>& functions, cons
   return bound;
 }
 
+// The largest distance of every pair, the pairs shared among `allowed`
+// threads at most.
+double largest_of_every_pair(const std::vector<Polygon_2d>& copies, std::size_t allowed) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t a = 0; a < copies.size(); ++a)
+    for (std::size_t b = a + 1; b < copies.size(); ++b) pairs.push_back({a, b});
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(allowed, pairs.size()));
+  std::vector<double> largest(workers, 0.0);
+  run_on_threads(workers, [&](std::size_t first) {
+    for (std::size_t k = first; k < pairs.size(); k += workers)
+      largest[first] =
+          std::max(largest[first], turning_function_distance(copies[pairs[k].first], copies[pairs[k].second]));
+  });
+  return *std::max_element(largest.begin(), largest.end());
+}
+
 }  // namespace
 
-// Three pivot rows, then the pairs their triangle bounds leave, the largest
-// bound first, in batches of a fixed size (so that what is measured does not
-// depend on the thread count): each pair's composed-shift bound, then the
-// distance of those whose bounds may still beat the largest distance found,
-// until none can or a budget (of pairs measured, or bounded) is spent. The first two pivots are shape 0
-// and the shape farthest from it; the third the farthest from both. The
-// turning distance is a metric (Arkin et al. 1991): without the budget the
-// result is the largest distance of every pair; with it, still at least
-// max_x d(p, x) >= half of it, p the second pivot, since d(b, c) <= d(b, p) +
-// d(p, c) for every pair.
+// Every pair up to exact_d_max_shapes shapes, in one round of threads.
+// Beyond, three pivot rows, then the pairs their triangle bounds leave, the
+// largest bound first, in batches of a fixed size (so that what is measured
+// does not depend on the thread count): each pair's composed-shift bound,
+// then the distance of those whose bounds may still beat the largest
+// distance found, until none can or a budget (of pairs measured, or
+// bounded) is spent. The first two pivots are shape 0 and the shape farthest
+// from it; the third the farthest from both. The turning distance is a
+// metric (Arkin et al. 1991): without the budget the result is the largest
+// distance of every pair; with it, still at least max_x d(p, x) >= half of
+// it, p the second pivot, since d(b, c) <= d(b, p) + d(p, c) for every pair.
 Largest_turning_distance_details largest_turning_distance_details(const std::vector<Polygon_2d>& shapes,
                                                                   std::size_t resample_size, std::size_t threads) {
   std::vector<Polygon_2d> copies;
@@ -149,25 +178,34 @@ Largest_turning_distance_details largest_turning_distance_details(const std::vec
   const std::size_t count = copies.size();
   if (count < 2) return search;
   const std::size_t allowed = threads > 0 ? threads : std::thread::hardware_concurrency();
+  if (count <= exact_d_max_shapes) {
+    search.d_max = largest_of_every_pair(copies, allowed);
+    search.measured = count * (count - 1) / 2;
+    return search;
+  }
   const std::size_t workers = std::max<std::size_t>(1, std::min(allowed, count));
-  std::vector<std::size_t> pivots{0};
-  std::vector<Pivot_row> rows{row_from(copies, 0, workers)};
-  const auto farthest = [&](const std::vector<double>& from) {
+  std::vector<std::size_t> pivots;
+  std::vector<Pivot_row> rows;
+  const auto add_pivot = [&](std::size_t pivot) {
+    rows.push_back(row_from(copies, pivot, pivots, rows, workers));
+    pivots.push_back(pivot);
+  };
+  add_pivot(0);
+  // The shape of the largest `from` that is no pivot yet, the first on a tie.
+  const auto farthest = [&](std::vector<double> from) {
+    for (std::size_t p : pivots) from[p] = -1.0;
     return static_cast<std::size_t>(std::max_element(from.begin(), from.end()) - from.begin());
   };
-  pivots.push_back(farthest(rows[0].distance));
-  rows.push_back(row_from(copies, pivots[1], workers));
-  if (count > 3) {
-    std::vector<double> nearest(count);
-    for (std::size_t k = 0; k < count; ++k) nearest[k] = std::min(rows[0].distance[k], rows[1].distance[k]);
-    pivots.push_back(farthest(nearest));
-    rows.push_back(row_from(copies, pivots[2], workers));
-  }
+  add_pivot(farthest(rows[0].distance));
+  std::vector<double> nearest(count);
+  for (std::size_t k = 0; k < count; ++k) nearest[k] = std::min(rows[0].distance[k], rows[1].distance[k]);
+  add_pivot(farthest(nearest));
   for (const Pivot_row& row : rows)
     search.d_max = std::max(search.d_max, *std::max_element(row.distance.begin(), row.distance.end()));
   search.measured = pivots.size() * (count - 1) - pivots.size() * (pivots.size() - 1) / 2;
 
   const std::vector<Candidate> left = candidates(count, pivots, rows, search.d_max);
+  if (left.empty()) return search;
   std::vector<Turning_function> functions(count);
   run_on_threads(workers, [&](std::size_t first) {
     for (std::size_t k = first; k < count; k += workers) functions[k] = turning_function(copies[k]);

@@ -123,9 +123,9 @@ double largest_of_every_pair(const std::vector<Polygon_2d>& shapes) {
 
 }  // namespace
 
-// d_max is the largest distance of every pair whenever the search says its
-// bounds ruled out every pair it did not measure, always up to
-// exact_d_max_shapes shapes; else at least half of it and never more. The
+// d_max is the largest distance of every pair up to exact_d_max_shapes
+// shapes; beyond, to a billionth, whenever the search says its bounds ruled
+// out every pair it did not measure; else at least half of it and never more. The
 // same pairs are measured whatever the thread count.
 TEST(Size_restriction, DmaxIsTheLargestDistanceWhereTheBoundsAllowAndNeverBelowHalf) {
   CGAL::Random random(5);
@@ -141,15 +141,27 @@ TEST(Size_restriction, DmaxIsTheLargestDistanceWhereTheBoundsAllowAndNeverBelowH
       EXPECT_EQ(threaded.measured, search.measured) << count;
       EXPECT_EQ(largest_turning_distance(shapes, 4000, 1), search.d_max) << count;
       EXPECT_LE(search.measured, count * (count - 1) / 2) << count;
-      if (count <= exact_d_max_shapes) EXPECT_TRUE(search.exact) << count;
-      if (search.exact) {
+      if (count <= exact_d_max_shapes) {
+        EXPECT_TRUE(search.exact) << count;
         EXPECT_EQ(search.d_max, exact) << count;
+      } else if (search.exact) {
+        EXPECT_NEAR(search.d_max, exact, 1e-9 * exact + 1e-12) << count;
       } else {
         EXPECT_LE(search.d_max, exact) << count;
         EXPECT_GE(search.d_max, exact / 2) << count;
       }
     }
   }
+}
+
+// Copies of one shape: no pivot is taken twice, and every pair is measured once.
+TEST(Size_restriction, DmaxOfCopiesOfOneShape) {
+  CGAL::Random random(3);
+  const std::vector<Polygon_2d> shapes(exact_d_max_shapes + 4, star(12, random));
+  const auto search = polyblend::largest_turning_distance_details(shapes, 4000, 2);
+  EXPECT_TRUE(search.exact);
+  EXPECT_NEAR(search.d_max, largest_of_every_pair(shapes), 1e-12);
+  EXPECT_LT(search.measured, shapes.size() * (shapes.size() - 1) / 2);
 }
 
 // Many variations of a few shapes, as in a morph through a family of
@@ -170,7 +182,8 @@ TEST(Size_restriction, DmaxOfAFamilyOfShapesMeasuresFewPairs) {
   }
   const auto search = polyblend::largest_turning_distance_details(shapes, 4000, 2);
   EXPECT_TRUE(search.exact);
-  EXPECT_EQ(search.d_max, largest_of_every_pair(shapes));
+  const double exact = largest_of_every_pair(shapes);
+  EXPECT_NEAR(search.d_max, exact, 1e-9 * exact + 1e-12);
   EXPECT_LT(search.measured, shapes.size() * (shapes.size() - 1) / 2 / 5) << search.measured;
 }
 

@@ -45,10 +45,9 @@ constexpr std::size_t max_frames = 10'000;
 constexpr std::size_t max_shapes = 1024;
 
 /// d_max is the largest distance over every pair of shapes up to this many
-/// shapes: the pairs that its bounds leave always fit its budget of
-/// max(this many choose 2, the shape count) measured pairs; beyond, the
-/// budget can run out, and the value is then at least half of the largest
-/// distance (largest_turning_distance).
+/// shapes; beyond, it measures the pairs that its bounds leave within a
+/// budget linear in the shape count, and where the budget runs out the
+/// value is at least half of the largest distance (largest_turning_distance).
 constexpr std::size_t exact_d_max_shapes = 16;
 
 /// The largest coordinate magnitude that the blend takes: its edge lengths

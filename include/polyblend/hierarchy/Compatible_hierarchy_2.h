@@ -165,12 +165,13 @@ class Compatible_hierarchy_2 {
 
 /// The largest turning-function distance between two of `shapes` (0 for one
 /// shape), on copies resampled to `resample_size` vertices where larger
-/// (Compatible_hierarchy_options::d_max_resample_size). Three pivot shapes
-/// are measured against all, and the triangle inequality and a cheap
-/// objective bound rule out most of the other pairs (doc/hierarchy.md); of
-/// those left, at most max(120, the shape count) are measured, the most
-/// promising first. The result is the largest distance of every pair unless
-/// that budget runs out, and then still at least half of it.
+/// (Compatible_hierarchy_options::d_max_resample_size). Over every pair up
+/// to exact_d_max_shapes shapes. Beyond, three pivot shapes are measured
+/// against all, and the triangle inequality and a cheap objective bound rule
+/// out most of the other pairs (doc/hierarchy.md); of those left, at most
+/// max(120, the shape count) are measured, the most promising first. The
+/// result is the largest distance of every pair (to a billionth) unless that
+/// budget runs out, and then still at least half of it.
 /// The pairs are computed on up to `threads` threads, the calling one
 /// included (0: std::thread::hardware_concurrency()); the result does not
 /// depend on how many.
@@ -181,7 +182,7 @@ double largest_turning_distance(const std::vector<Polygon_2d>& shapes, std::size
 struct Largest_turning_distance_details {
   double d_max = 0.0;        ///< the value of largest_turning_distance
   std::size_t measured = 0;  ///< the pairs whose distance was computed
-  bool exact = true;         ///< the bounds ruled out every pair not measured
+  bool exact = true;         ///< no pair left unmeasured can beat d_max by more than a billionth
 };
 
 /// largest_turning_distance, with what it measured.
