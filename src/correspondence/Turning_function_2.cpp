@@ -486,7 +486,7 @@ struct Grid_workspace {
   Spectrum kernel;  // the transform of B on the grid
   std::vector<double> p_linear, p_magnitude, q_linear, q_magnitude, scratch;
   Spectrum fx, fy;
-  std::vector<double> convolved, near, inside, value, error;
+  std::vector<double> convolved, near, inside, value, error, padded;
   Grid_workspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
 };
 
@@ -607,12 +607,18 @@ void correlation(Grid_workspace& w, const std::vector<double>& x, const std::vec
 // Per grid shift k / G, the sum of `near` over the cells k - r .. k + r
 // (circularly), each clamped below at 0 where rounding made a sum of
 // magnitudes negative.
-void window_sums(const std::vector<double>& near, std::size_t r, std::vector<double>& out) {
+// `padded` is scratch: the cells clamped, with r cells of wrap on each
+// side, so that the sums run without a modulo, in the same order as around
+// the circle.
+void window_sums(const std::vector<double>& near, std::size_t r, std::vector<double>& padded,
+                 std::vector<double>& out) {
   const std::size_t grid = near.size();
+  padded.resize(grid + 2 * r);
+  for (std::size_t i = 0; i < grid + 2 * r; ++i) padded[i] = std::max(0.0, near[(i + grid - r) % grid]);
   out.resize(grid);
   for (std::size_t k = 0; k < grid; ++k) {
     double w = 0.0;
-    for (std::size_t i = grid - r; i <= grid + r; ++i) w += std::max(0.0, near[(k + i) % grid]);
+    for (std::size_t i = 0; i <= 2 * r; ++i) w += padded[k + i];
     out[k] = w;
   }
 }
@@ -644,8 +650,8 @@ Grid_bounds grid_bounds(const Turning_function& P, const Turning_function& Q, co
   correlation(w, w.p_magnitude, w.q_magnitude, false, w.scratch);
   // The pairs (i, j) with |tau_ij - k / G| < 2 / G have cell differences
   // within 2 of k, those with tau_ij in [k / G, (k + 1) / G] within 1.
-  window_sums(w.scratch, 2, w.near);
-  window_sums(w.scratch, 1, w.inside);
+  window_sums(w.scratch, 2, w.padded, w.near);
+  window_sums(w.scratch, 1, w.padded, w.inside);
 
   const double c0 = 8.0 * pi * pi;
   const auto [c1, c2] = shift_moments(P, Q, d, e);
@@ -690,8 +696,8 @@ Grid_bounds grid_bounds(const Turning_function& P, const Turning_function& Q, co
 
 // The critical shift of the smallest objective among those of the intervals
 // the grid could not rule out, or -1 when they are too many to gain. The
-// grid starts at about 4 (m + n) shifts, and is made 4 times finer (up to
-// 64 (m + n)) while the events left to sweep would outnumber 8 grid shifts:
+// grid starts at about 4 (m + n) shifts, and is made twice as fine (up to
+// 32 (m + n)) while the events left to sweep would outnumber 8 grid shifts:
 // its slack falls with the square of its spacing, so wiggly shapes, whose
 // turns sum high, need it finer.
 // The grid after its refinement, with the objective at its best shift and
@@ -718,7 +724,7 @@ Grid_pass rule_out_shifts(const Turning_function& P, const Turning_function& Q, 
     const double events = static_cast<double>(pass.candidates) * static_cast<double>(m) * static_cast<double>(n) /
                           static_cast<double>(pass.grid);
     if (events <= 8.0 * static_cast<double>(pass.grid) || pass.grid >= 16 * (m + n)) return pass;
-    pass.grid *= 4;
+    pass.grid *= 2;
   }
 }
 
@@ -733,13 +739,21 @@ double best_critical_shift_pruned(const Turning_function& P, const Turning_funct
   double best_shift = bounds.best_shift;
   const double h = 1.0 / static_cast<double>(grid);
   const double mean_at_zero = moments_at(P, Q, 0.0).mean;
+  const std::size_t join_gap = std::max<std::size_t>(1, 4 * grid / P.breakpoints.size());
   for (std::size_t k = 0; k < grid;) {
     if (bounds.lower[k] > best) {
       ++k;
       continue;
     }
+    // A run of candidates, joined with the next ones across gaps of up to
+    // 4 G / m ruled-out intervals: a run costs O(m log n) to start, a
+    // ruled-out interval about m n / G events, so a short gap is cheaper to
+    // sweep than to skip.
     std::size_t end = k;
-    while (end < grid && bounds.lower[end] <= best) ++end;
+    for (std::size_t gap_end = k; gap_end < grid && gap_end - end <= join_gap;) {
+      if (bounds.lower[gap_end] <= best) end = gap_end + 1;
+      ++gap_end;
+    }
     const double from = static_cast<double>(k) * h, to = static_cast<double>(end) * h;
     Shift_sweep sweep(mean_at_zero, slope_after(P, Q, d, from), from);
     sweep.pass(events_between(P, Q, d, e, from, to));
