@@ -152,6 +152,7 @@ target_compile_options(polyblend_cli_support PRIVATE -Wall -Wextra)
 
 add_executable(polyblend_cli
   src/cli/main.cpp
+  src/cli/heap.cpp
   src/cli/commands.cpp
   src/cli/hierarchy.cpp
   src/cli/verify.cpp

@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "heap.h"
 #include "session.h"
 
 #include <polyblend/base/Hierarchy_topology.h>
@@ -10,6 +11,7 @@
 
 int main(int argc, char** argv) {
   using namespace polyblend;
+  cli::reserve_heap();
   CLI::App app{"polyblend: blend many polygonal shapes through compatible hierarchies of triangles"};
   app.set_version_flag("--version", std::string("polyblend ") + polyblend::version());
   app.require_subcommand(1);
