@@ -1,8 +1,6 @@
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/internal/Alive_ring.h>
 
-#include <algorithm>
-
 namespace polyblend {
 
 namespace {
@@ -70,13 +68,12 @@ class Replay {
                                         std::to_string(e.level));
     pending_inserts_.clear();
     pending_levels_.clear();
-    if (e.level != last_level_) touched_.clear();
-    if (std::find(touched_.begin(), touched_.end(), v) != touched_.end())
+    if (touched_at_.size() < ring_.capacity()) touched_at_.resize(ring_.capacity(), 0);
+    if (touched_at_[v] == e.level)
       throw Topology_error(index, "vertex " + id_text(v) + " is adjacent to a vertex removed at the same level " +
                                       std::to_string(e.level));
     const Vertex_id u = ring_.prev(v), w = ring_.next(v);
-    touched_.push_back(u);
-    touched_.push_back(w);
+    touched_at_[u] = touched_at_[w] = e.level;
     triangles_.push_back({v, {{u, w}}, e.level, Hierarchy_triangle::no_parent});
     ring_.erase(v);
     last_level_ = e.level;
@@ -106,7 +103,9 @@ class Replay {
   std::vector<Hierarchy_triangle> triangles_;
   std::vector<std::size_t> pending_inserts_;
   std::vector<int> pending_levels_;
-  std::vector<Vertex_id> touched_;
+  // Per vertex id: the last level at which a neighbour of it was removed (0:
+  // none), so that a level's removals are checked for adjacency in O(1).
+  std::vector<int> touched_at_;
 };
 
 }  // namespace

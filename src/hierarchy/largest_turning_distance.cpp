@@ -104,8 +104,8 @@ struct Candidate {
   std::size_t a, b;
 };
 
-// The pairs that no pivot row holds and whose triangle inequality through
-// some pivot allows more than `best`, by that bound, the largest first (ties
+// The pairs that no pivot row holds and whose triangle bound (the smallest
+// over the pivots) may beat `best`, by that bound, the largest first (ties
 // in pair order).
 std::vector<Candidate> candidates(std::size_t count, const std::vector<std::size_t>& pivots,
                                   const std::vector<Pivot_row>& rows, double best) {

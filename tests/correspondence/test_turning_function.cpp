@@ -502,6 +502,29 @@ TEST(TurningDistanceAt, RefusesNonFiniteParameters) {
   EXPECT_THROW(turning_function_distance_at(unit_square, unit_square, 0.0, std::nan("")), Invalid_input);
 }
 
+// On turning functions, at a shift in [0, 1): the objective minimised over
+// the rotation, so the distance at the best shift and never below it
+// elsewhere (the upper bound that d_max's search uses).
+TEST(TurningDistanceAt, OnTurningFunctionsBoundsTheDistanceFromAbove) {
+  std::mt19937 random(9);
+  for (int round = 0; round < 30; ++round) {
+    const Polygon_2d P = random_star_polygon(random);
+    const Polygon_2d Q = random_star_polygon(random);
+    const Turning_function fP = turning_function(P), fQ = turning_function(Q);
+    const Turning_distance_result r = turning_function_distance_details(P, Q);
+    EXPECT_NEAR(turning_function_distance_at(fP, fQ, r.shift), r.distance, 1e-12);
+    for (int sample = 0; sample < 50; ++sample) {
+      const double shift = uniform(random);
+      EXPECT_GE(turning_function_distance_at(fP, fQ, shift), r.distance - 1e-12);
+      EXPECT_NEAR(turning_function_distance_at(fP, fQ, shift), best_objective_by_midpoints(P, Q, shift), 1e-9);
+    }
+  }
+  const Turning_function square = turning_function(unit_square);
+  EXPECT_THROW(turning_function_distance_at(square, square, 1.0), Invalid_input);
+  EXPECT_THROW(turning_function_distance_at(square, square, -0.25), Invalid_input);
+  EXPECT_THROW(turning_function_distance_at(square, square, std::nan("")), Invalid_input);
+}
+
 TEST(TurningDistance, AcceptsAnyPointRange) {
   struct Point {
     float u, v;
