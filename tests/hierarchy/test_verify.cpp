@@ -156,6 +156,18 @@ TEST(Verify, AdjacentRemovalsAtOneLevelAreCaught) {
   EXPECT_TRUE(mentions(r, "adjacent")) << r.message();
 }
 
+// The removals of one level are never adjacent, but a neighbour of one may
+// go at the next level.
+TEST(Verify, ANeighbourOfOneLevelsRemovalMayGoAtTheNext) {
+  const std::vector<Hierarchy_event> events{Hierarchy_event::removal(1, 1), Hierarchy_event::removal(3, 1),
+                                            Hierarchy_event::removal(2, 2)};
+  const Hierarchy_topology t = derive_topology(6, events);
+  EXPECT_EQ(t.level_count(), 3);
+  const std::vector<Hierarchy_event> adjacent{Hierarchy_event::removal(1, 1), Hierarchy_event::removal(3, 1),
+                                              Hierarchy_event::removal(2, 1)};
+  EXPECT_THROW(derive_topology(6, adjacent), Topology_error);
+}
+
 TEST(Verify, BadInsertionIsCaught) {
   // An inserted point that makes the square non-simple.
   const std::vector<Point> square{Point(0, 0), Point(4, 0), Point(4, 4), Point(0, 4), Point(2, 6)};
