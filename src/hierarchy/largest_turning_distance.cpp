@@ -141,6 +141,50 @@ double composed_shift_bound(const std::vector<Turning_function>& functions, cons
   return bound;
 }
 
+// Takes the candidates in batches of 16, largest triangle bound first: their
+// composed-shift bounds, then the distances of those whose bounds may still
+// beat the largest distance found, until none can or a budget is spent
+// (max(120, shapes) pairs measured, 32 times as many bounded); adds to
+// `search` what it measured and whether the rest is ruled out.
+void measure_candidates(const std::vector<Polygon_2d>& copies, const std::vector<Pivot_row>& rows,
+                        const std::vector<Candidate>& left, std::size_t workers,
+                        Largest_turning_distance_details& search) {
+  const std::size_t budget = std::max(exact_d_max_shapes * (exact_d_max_shapes - 1) / 2, copies.size());
+  const std::size_t bound_budget = 32 * budget;
+  constexpr std::size_t batch = 16;
+  if (left.empty()) return;
+  std::vector<Turning_function> functions(copies.size());
+  run_on_threads(workers, [&](std::size_t first) {
+    for (std::size_t k = first; k < functions.size(); k += workers) functions[k] = turning_function(copies[k]);
+  });
+  std::vector<double> bound(batch), distance(batch);
+  std::vector<std::size_t> open;
+  std::size_t next = 0, bounded = 0, measured = 0;
+  for (; next < left.size() && may_exceed(left[next].bound, search.d_max); next += batch) {
+    const std::size_t size = std::min(batch, left.size() - next);
+    if (bounded + size > bound_budget) break;
+    bounded += size;
+    const std::size_t lanes = std::min(workers, size);
+    run_on_threads(lanes, [&](std::size_t first) {
+      for (std::size_t i = first; i < size; i += lanes)
+        bound[i] = composed_shift_bound(functions, rows, left[next + i].a, left[next + i].b);
+    });
+    open.clear();
+    for (std::size_t i = 0; i < size; ++i)
+      if (may_exceed(bound[i], search.d_max)) open.push_back(next + i);
+    if (measured + open.size() > budget) break;
+    measured += open.size();
+    const std::size_t open_lanes = std::max<std::size_t>(1, std::min(workers, open.size()));
+    run_on_threads(open_lanes, [&](std::size_t first) {
+      for (std::size_t i = first; i < open.size(); i += open_lanes)
+        distance[i] = turning_function_distance(copies[left[open[i]].a], copies[left[open[i]].b]);
+    });
+    for (std::size_t i = 0; i < open.size(); ++i) search.d_max = std::max(search.d_max, distance[i]);
+  }
+  search.measured += measured;
+  search.exact = next >= left.size() || !may_exceed(left[next].bound, search.d_max);
+}
+
 // The largest distance of every pair, the pairs shared among `allowed`
 // threads at most.
 double largest_of_every_pair(const std::vector<Polygon_2d>& copies, std::size_t allowed) {
@@ -204,40 +248,7 @@ Largest_turning_distance_details largest_turning_distance_details(const std::vec
     search.d_max = std::max(search.d_max, *std::max_element(row.distance.begin(), row.distance.end()));
   search.measured = pivots.size() * (count - 1) - pivots.size() * (pivots.size() - 1) / 2;
 
-  const std::vector<Candidate> left = candidates(count, pivots, rows, search.d_max);
-  if (left.empty()) return search;
-  std::vector<Turning_function> functions(count);
-  run_on_threads(workers, [&](std::size_t first) {
-    for (std::size_t k = first; k < count; k += workers) functions[k] = turning_function(copies[k]);
-  });
-  const std::size_t budget = std::max(exact_d_max_shapes * (exact_d_max_shapes - 1) / 2, count);
-  const std::size_t bound_budget = 32 * budget;
-  constexpr std::size_t batch = 16;
-  std::vector<double> value(batch);
-  std::size_t next = 0, bounded = 0, measured = 0;
-  for (; next < left.size() && may_exceed(left[next].bound, search.d_max); next += batch) {
-    const std::size_t size = std::min(batch, left.size() - next);
-    if (bounded + size > bound_budget) break;
-    bounded += size;
-    const std::size_t lanes = std::min(workers, size);
-    run_on_threads(lanes, [&](std::size_t first) {
-      for (std::size_t i = first; i < size; i += lanes)
-        value[i] = composed_shift_bound(functions, rows, left[next + i].a, left[next + i].b);
-    });
-    std::vector<std::size_t> open;
-    for (std::size_t i = 0; i < size; ++i)
-      if (may_exceed(value[i], search.d_max)) open.push_back(next + i);
-    if (measured + open.size() > budget) break;
-    measured += open.size();
-    run_on_threads(std::min(workers, std::max<std::size_t>(open.size(), 1)), [&](std::size_t first) {
-      const std::size_t step = std::min(workers, std::max<std::size_t>(open.size(), 1));
-      for (std::size_t i = first; i < open.size(); i += step)
-        value[i] = turning_function_distance(copies[left[open[i]].a], copies[left[open[i]].b]);
-    });
-    for (std::size_t i = 0; i < open.size(); ++i) search.d_max = std::max(search.d_max, value[i]);
-  }
-  search.measured += measured;
-  search.exact = next >= left.size() || !may_exceed(left[next].bound, search.d_max);
+  measure_candidates(copies, rows, candidates(count, pivots, rows, search.d_max), workers, search);
   return search;
 }
 
