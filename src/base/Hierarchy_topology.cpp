@@ -11,7 +11,7 @@ std::string id_text(Vertex_id v) { return std::to_string(v); }
 // the triangle of every removal.
 class Replay {
  public:
-  explicit Replay(std::size_t n) : ring_(n), last_level_(0) {}
+  explicit Replay(std::size_t n) : ring_(n), last_level_(0), touched_at_(n, 0) {}
 
   void apply(std::size_t index, const Hierarchy_event& e) {
     if (e.kind == Hierarchy_event::Kind::insert)
@@ -50,6 +50,7 @@ class Replay {
       throw Topology_error(index, "insertion level " + std::to_string(e.level) + " out of order after level " +
                                       std::to_string(last_level_));
     ring_.insert_after(e.after);
+    touched_at_.push_back(0);
     pending_inserts_.push_back(index);
     pending_levels_.push_back(e.level);
   }
@@ -68,7 +69,6 @@ class Replay {
                                         std::to_string(e.level));
     pending_inserts_.clear();
     pending_levels_.clear();
-    if (touched_at_.size() < ring_.capacity()) touched_at_.resize(ring_.capacity(), 0);
     if (touched_at_[v] == e.level)
       throw Topology_error(index, "vertex " + id_text(v) + " is adjacent to a vertex removed at the same level " +
                                       std::to_string(e.level));

@@ -80,11 +80,9 @@ class Hierarchy_builder {
   // The heap's top is the smallest key; ties go to the smallest id.
   struct Later {
     bool operator()(const Entry& a, const Entry& b) const {
-      // One pass over the keys (same length: one entry per shape, or one).
-      const std::size_t size = std::min(a.key.size(), b.key.size());
-      for (std::size_t i = 0; i < size; ++i)
+      // One pass over the keys, which have one length (removal_key).
+      for (std::size_t i = 0; i < a.key.size(); ++i)
         if (a.key[i] != b.key[i]) return b.key[i] < a.key[i];
-      if (a.key.size() != b.key.size()) return b.key.size() < a.key.size();
       return b.v < a.v;
     }
   };
