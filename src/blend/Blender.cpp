@@ -9,11 +9,18 @@
 #include "Lanes.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <string>
 #include <type_traits>
+
+#if POLYBLEND_WIDE_LANES
+// The instances of the templates below that pass Wide_lanes by value are
+// inline as well (src/blend/Lanes.h).
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 
 namespace polyblend {
 
@@ -60,10 +67,11 @@ double blend_share(double weight, double sum) {
 // The polynomial with the coefficients `c` (lowest degree first) at z, given
 // z, z^2, z^4 and z^8, by Estrin's scheme: neighbouring terms pair up with z,
 // the pairs with z^2, and so on, so that the dependency chain is short.
-inline Lanes polynomial(const double (&c)[9], const Lanes (&powers)[4]) {
-  const Lanes z = powers[0], z2 = powers[1], z4 = powers[2], z8 = powers[3];
-  const Lanes low = (c[0] + z * c[1]) + z2 * (c[2] + z * c[3]);
-  const Lanes high = (c[4] + z * c[5]) + z2 * (c[6] + z * c[7]);
+template <class V>
+inline V polynomial(const double (&c)[9], const V (&powers)[4]) {
+  const V z = powers[0], z2 = powers[1], z4 = powers[2], z8 = powers[3];
+  const V low = (c[0] + z * c[1]) + z2 * (c[2] + z * c[3]);
+  const V high = (c[4] + z * c[5]) + z2 * (c[6] + z * c[7]);
   return (low + z4 * high) + z8 * c[8];
 }
 
@@ -73,8 +81,9 @@ inline Lanes polynomial(const double (&c)[9], const Lanes (&powers)[4]) {
 // |q| <= 1) to |r| <= pi/2; an odd q turns the vector by pi. There
 // sin(r) / r and cos(r) are polynomials of degree 8 in r^2, Chebyshev fits
 // on [0, (pi/2)^2] whose coefficients, rounded to double, are within 6e-17 of
-// sine and cosine.
-inline internal::Offset<Lanes> unit_vectors(Lanes a) {
+// sine and cosine. V: Lanes or Wide_lanes.
+template <class V>
+inline internal::Offset<V> unit_vectors(V a) {
   static constexpr double sine[] = {1.0,
                                     -0.16666666666666666,
                                     0.008333333333333186,
@@ -96,12 +105,42 @@ inline internal::Offset<Lanes> unit_vectors(Lanes a) {
   constexpr double one_over_pi = 0.3183098861837907;
   constexpr double pi_high = pi, pi_low = 1.2246467991473532e-16;
   // Truncating a / pi + sign(a) / 2 rounds in any rounding mode.
-  const Lanes q = internal::truncated(a * one_over_pi + internal::signed_half(a));
-  const Lanes r = (a - q * pi_high) - q * pi_low, z = r * r, z2 = z * z, z4 = z2 * z2;
-  const Lanes powers[] = {z, z2, z4, z4 * z4};
-  const internal::Lane_mask odd = q != 0.0;
+  const V q = truncated(a * one_over_pi + signed_half(a));
+  const V r = (a - q * pi_high) - q * pi_low, z = r * r, z2 = z * z, z4 = z2 * z2;
+  const V powers[] = {z, z2, z4, z4 * z4};
+  const auto odd = q != 0.0;
   return {negate_where(odd, polynomial(cosine, powers)), negate_where(odd, r * polynomial(sine, powers))};
 }
+
+// Turns the blended triangles of slots [from, end) of a block (base
+// lengths, apex coordinates) to their directions, V::width slots at a time:
+// the base's half and the apex as placed vectors. Returns where it stopped,
+// short of `end` by less than V::width.
+template <class V>
+std::size_t turn_slots(std::size_t from, std::size_t end, const double* direction, const double* base,
+                       const double* apex_x, const double* apex_y, Point_2d* half_base, Point_2d* apex) {
+  std::size_t i = from;
+  for (; i + V::width <= end; i += V::width) {
+    const internal::Offset<V> d = unit_vectors(V::load(direction + i));
+    const V half = 0.5 * V::load(base + i), x = V::load(apex_x + i), y = V::load(apex_y + i);
+    store_points(half * d.x, half * d.y, half_base + i);
+    store_points(x * d.x - y * d.y, x * d.y + y * d.x, apex + i);
+  }
+  return i;
+}
+
+#if POLYBLEND_WIDE_LANES
+// turn_slots four at a time, compiled for AVX2: the Wide_lanes code that
+// it inlines then runs in 256-bit registers.
+__attribute__((target("avx2"), flatten)) std::size_t turn_wide(std::size_t end, const double* direction,
+                                                               const double* base, const double* apex_x,
+                                                               const double* apex_y, Point_2d* half_base,
+                                                               Point_2d* apex) {
+  return turn_slots<internal::Wide_lanes>(0, end, direction, base, apex_x, apex_y, half_base, apex);
+}
+
+std::atomic<bool> wide_lanes_allowed{true};
+#endif
 
 double square(double x) { return x * x; }
 
@@ -150,6 +189,14 @@ Triangle_weights Triangle_weights::uniform(const Numeric_hierarchy& h, const std
 
 namespace internal {
 
+#if POLYBLEND_WIDE_LANES
+bool wide_lanes() { return wide_lanes_allowed && __builtin_cpu_supports("avx2"); }
+void allow_wide_lanes(bool allowed) { wide_lanes_allowed = allowed; }
+#else
+bool wide_lanes() { return false; }
+void allow_wide_lanes(bool) {}
+#endif
+
 Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender_options& options)
     : hierarchy_(hierarchy),
       layout_(layout_of(hierarchy_)),
@@ -166,6 +213,7 @@ Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender
       apex_(block),
       state_(4 * hierarchy.topology().vertex_count()),
       output_(hierarchy.input_vertex_count()) {
+  wide_lanes_ = wide_lanes();
   plan_steps();
   plan_placement_order();
   if (options.repair) unplaced_.reserve(state_.size()), unrepaired_.reserve(state_.size());
@@ -178,6 +226,7 @@ Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender
     for (std::size_t k = 0; k < h.triangle_count(); ++k)
       vertex_slot_[layout_.detail[k]] = static_cast<std::uint32_t>(k);
     shape_share_.resize(h.shape_count());
+    fit_angle_.resize(h.shape_count());
     linear_.resize(h.topology().vertex_count());
   }
 }
@@ -355,18 +404,20 @@ void Blender_engine::keep_local_triangles(std::size_t first, std::size_t size) {
     for (std::size_t i = 0; i < size; ++i) local_[first + i] = {base_[i], apex_x_[i], apex_y_[i]};
 }
 
-// Turns the blended triangles of the block to their directions.
+// Turns the blended triangles of the block to their directions, a padding
+// slot after an odd last one included: four slots at a time where the
+// processor has AVX2, the rest two at a time. Both give the same bits.
 void Blender_engine::turn_block(std::size_t first, std::size_t size) {
   // Local copies: the stores could otherwise alias the members.
   const double* const direction = direction_.data() + first;
   const double *const base = base_.data(), *const apex_x = apex_x_.data(), *const apex_y = apex_y_.data();
   Point_2d *const half_base = half_base_.data(), *const apex = apex_.data();
-  for (std::size_t i = 0; i < size; i += 2) {
-    const internal::Offset<Lanes> d = unit_vectors(Lanes::load(direction + i));
-    const Lanes half = 0.5 * Lanes::load(base + i), x = Lanes::load(apex_x + i), y = Lanes::load(apex_y + i);
-    internal::store_points(half * d.x, half * d.y, half_base + i);
-    internal::store_points(x * d.x - y * d.y, x * d.y + y * d.x, apex + i);
-  }
+  const std::size_t end = (size + 1) / 2 * 2;
+  std::size_t done = 0;
+#if POLYBLEND_WIDE_LANES
+  if (wide_lanes_) done = turn_wide(end, direction, base, apex_x, apex_y, half_base, apex);
+#endif
+  turn_slots<Lanes>(done, end, direction, base, apex_x, apex_y, half_base, apex);
 }
 
 // The root, slot 0 of the first block: at the weighted mean of the shapes'
@@ -653,23 +704,17 @@ double Blender_engine::largest_move(int stop_level) {
 
 void Blender_engine::place_polygon(const Frame_weights& f, int stop_level) {
   if (options_.placement == Placement::paper) return;
-  with_level_ids(stop_level, [&](const auto& ids) { place_rigidly(f, ids); });
+  with_level_ids(stop_level, [&](const auto& ids) { place_rigidly(f, ids, stop_level); });
 }
 
 // Calls `use` with the vertex ids of the polygon of `stop_level`: the input
 // vertices in order for the output, else the level's polygon.
 template <class Use>
 void Blender_engine::with_level_ids(int stop_level, const Use& use) const {
-  if (stop_level == 0) {
-    struct Input_ids {
-      std::size_t count;
-      Vertex_id operator[](std::size_t i) const { return static_cast<Vertex_id>(i); }
-      std::size_t size() const { return count; }
-    };
-    use(Input_ids{hierarchy_.input_vertex_count()});
-  } else {
+  if (stop_level == 0)
+    use(internal::First_ids{hierarchy_.input_vertex_count()});
+  else
     use(hierarchy_.topology().polygon_at_level(stop_level));
-  }
 }
 
 // The linear blend of the vertices `ids` into linear_, and each shape's
@@ -696,18 +741,20 @@ void Blender_engine::blend_linearly(const Frame_weights& f, const Ids& ids) {
   }
 }
 
-// Puts the vertices `ids` in place by a rigid motion, its centroid at that of
-// their linear blend.
+// Puts the vertices `ids` of the polygon of `stop_level` in place by a
+// rigid motion, its centroid at that of their linear blend.
 template <class Ids>
-void Blender_engine::place_rigidly(const Frame_weights& f, const Ids& ids) {
+void Blender_engine::place_rigidly(const Frame_weights& f, const Ids& ids, int stop_level) {
   const std::size_t count = ids.size();
-  blend_linearly(f, ids);
   const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
-  Rigid_motion m = rigid_fit(count, placed, [&](std::size_t i) { return linear_[ids[i]]; });
+  Rigid_motion m;
   if (options_.placement == Placement::fit_to_inputs) {
-    const double angle = mean_rotation_to_inputs(ids);
-    m.cos = std::cos(angle);
-    m.sin = std::sin(angle);
+    if (stop_level != 0) internal::centre_shapes(layout_.points, ids, level_shapes_);
+    const internal::Centred_shapes& shapes = stop_level == 0 ? layout_.centred_inputs : level_shapes_;
+    with_shape_count(hierarchy_.shape_count(), [&](auto n) { m = fit_to_inputs(f, n, ids, shapes); });
+  } else {
+    blend_linearly(f, ids);
+    m = rigid_fit(count, placed, [&](std::size_t i) { return linear_[ids[i]]; });
   }
   // A reconstruction that left the doubles' range is left as it is, for the
   // caller to see (and the repair to rebuild from a finite root).
@@ -719,29 +766,66 @@ void Blender_engine::place_rigidly(const Frame_weights& f, const Ids& ids) {
   }
 }
 
-// The weighted mean of the rotations that fit the vertices `ids` best to
+// The default placement's motion (doc/blending.md, Placement): the vertices
+// `ids` turned by the weighted mean of the rotations that fit them best to
 // each shape, averaged around the heaviest shape's like the triangles'
-// angles, a shape's weight its share of the vertices' weights. It makes a
-// rigid motion of the inputs come out exactly: blending A and R(phi) A with
-// weights 1 - t and t turns A by t phi, where the fit to the linear blend
-// turns it by the angle of (1 - t) + t e^(i phi).
-template <class Ids>
-double Blender_engine::mean_rotation_to_inputs(const Ids& ids) const {
-  const Numeric_hierarchy& h = hierarchy_;
-  const std::size_t n = h.shape_count(), count = ids.size();
-  const auto placed = [&](std::size_t i) { return Point_2d{state_[2 * ids[i]], state_[2 * ids[i] + 1]}; };
+// angles, a shape's weight its share of the vertices' weights (each vertex
+// takes the weights of the triangle that placed it), and their centroid put
+// onto that of their linear blend. It makes a rigid motion of the inputs come
+// out exactly: blending A and R(phi) A with weights 1 - t and t turns A by
+// t phi, where the fit to the linear blend turns it by the angle of
+// (1 - t) + t e^(i phi).
+//
+// One pass over the vertices gathers every fit. The fit onto shape s turns
+// by the angle of sum_i (p_i - p_0) x q_is against sum_i (p_i - p_0) . q_is,
+// q_is the shape's points about its centroid c_s (`shapes`): they sum to
+// zero, so p_0 stands in for the centroid of the p_i, as precise and without
+// a pass of its own. The linear blend of vertex i is sum_s w_is (c_s + q_is).
+template <class Count, class Ids>
+Rigid_motion Blender_engine::fit_to_inputs(const Frame_weights& f, Count n, const Ids& ids,
+                                           const internal::Centred_shapes& shapes) {
+  constexpr std::size_t group = 5;  // shapes per pass: their sums stay in registers
+  const std::size_t count = ids.size();
+  const Lanes origin = Lanes::load(&state_[2 * ids[0]]);
+  Lanes offset = 0.0, linear = 0.0;  // the sums of p_i - p_0 and of w_is q_is
+  for (std::size_t first = 0; first < n; first += group) {
+    const std::size_t size = std::min<std::size_t>(group, n - first);
+    Lanes dot[group] = {0.0, 0.0, 0.0, 0.0, 0.0}, cross[group] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    double share[group] = {};
+    for (std::size_t i = 0; i < count; ++i) {
+      const Vertex_id v = ids[i];
+      const std::size_t k = vertex_slot_[v];
+      const Lanes p = Lanes::load(&state_[2 * v]) - origin;
+      const double* w = f.shape + (k / 2 * f.pair_stride) * 2 + k % 2 + 2 * first;
+      const Point_2d* q = shapes.points.data() + i * n + first;
+      if (first == 0) offset += p;
+      for (std::size_t s = 0; s < size; ++s) {
+        const Lanes qs = Lanes::load(q[s]);
+        dot[s] += p * qs;
+        cross[s] += p * swapped(qs);
+        share[s] += w[2 * s];
+        linear += w[2 * s] * qs;
+      }
+    }
+    for (std::size_t s = 0; s < size; ++s) {
+      fit_angle_[first + s] = std::atan2(cross[s].low() - cross[s].high(), dot[s].low() + dot[s].high());
+      shape_share_[first + s] = share[s];
+    }
+  }
   const std::size_t heaviest = internal::heaviest_shape(n, shape_share_.data());
-  double reference = 0.0, turn = 0.0, total = 0.0;
-  for (std::size_t r = 0; r < n; ++r) {
-    const std::size_t s = r == 0 ? heaviest : r == heaviest ? 0 : r;  // the heaviest first
-    if (shape_share_[s] == 0.0) continue;
-    const Polygon_2d& shape = h.points(s);
-    const double angle = rigid_fit(count, placed, [&](std::size_t i) { return shape[ids[i]]; }).angle();
-    if (r == 0) reference = angle;
-    turn += shape_share_[s] * internal::wrap_angle(angle - reference);
+  double turn = 0.0, total = 0.0;
+  for (std::size_t s = 0; s < n; ++s) {
+    linear += shape_share_[s] * Lanes::load(shapes.centroid[s]);
+    turn += shape_share_[s] * internal::wrap_angle(fit_angle_[s] - fit_angle_[heaviest]);
     total += shape_share_[s];
   }
-  return reference + turn / total;
+  const double inverse = 1.0 / static_cast<double>(count), angle = fit_angle_[heaviest] + turn / total;
+  Rigid_motion m;
+  m.cos = std::cos(angle);
+  m.sin = std::sin(angle);
+  m.from = (origin + inverse * offset).point();
+  m.to = (inverse * linear).point();
+  return m;
 }
 
 bool Blender_engine::level_is_simple(int level) {

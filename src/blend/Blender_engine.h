@@ -4,6 +4,7 @@
 #ifndef POLYBLEND_SRC_BLEND_BLENDER_ENGINE_H
 #define POLYBLEND_SRC_BLEND_BLENDER_ENGINE_H
 
+#include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
 #include "base/Simplicity_sweep.h"
 #include "blend/Level_repair.h"
@@ -84,9 +85,9 @@ class Blender_engine {
   template <class Ids>
   void blend_linearly(const Frame_weights& f, const Ids& ids);
   template <class Ids>
-  void place_rigidly(const Frame_weights& f, const Ids& ids);
-  template <class Ids>
-  double mean_rotation_to_inputs(const Ids& ids) const;
+  void place_rigidly(const Frame_weights& f, const Ids& ids, int stop_level);
+  template <class Count, class Ids>
+  Rigid_motion fit_to_inputs(const Frame_weights& f, Count n, const Ids& ids, const Centred_shapes& shapes);
   void turn_block(std::size_t first, std::size_t size);
   void place_root(const Frame_weights& f, Blend_trace* trace);
   template <bool traced, bool in_slot_order>
@@ -111,12 +112,15 @@ class Blender_engine {
   std::vector<Local_triangle> local_;       // with relaxation steps: per slot, its blended triangle as placed
   Repair_report report_;
   Simplicity_sweep sweep_;
+  bool wide_lanes_ = false;  // turn four slots at a time (src/blend/Lanes.h)
   Polygon_2d level_points_;  // a level polygon for the sweep and the measures
   std::vector<Step> steps_;  // per slot, a padding slot included
   // Per vertex id: the slot of the triangle whose weights its linear blend
   // takes, the one that places it (the root's for the root's base).
   std::vector<std::uint32_t> vertex_slot_;
   std::vector<double> shape_share_;  // per shape, its weight summed over the placed vertices
+  std::vector<double> fit_angle_;    // per shape, the angle of the placed vertices' fit onto it
+  Centred_shapes level_shapes_;      // the shapes' points of a level's polygon, for its placement
   std::vector<Point_2d> linear_;     // per vertex id, its linear blend in the frame
   std::vector<double> unplaced_;     // a repaired frame's state_ before its placement
   std::vector<double> unrepaired_;   // with repair on, the plain reconstruction before its placement

@@ -16,6 +16,7 @@
 #include <polyblend/base/Point_2d.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -31,6 +32,7 @@ namespace internal {
 
 class Lanes {
  public:
+  static constexpr std::size_t width = 2;
   Lanes(double x) : v_(_mm_set1_pd(x)) {}  // implicit: constants mix with lanes
   Lanes(double low, double high) : v_(_mm_set_pd(high, low)) {}
   explicit Lanes(__m128d v) : v_(v) {}
@@ -83,6 +85,8 @@ inline Lanes negate_where(Lane_mask c, Lanes a) { return Lanes(_mm_xor_pd(a.v(),
 inline Lanes signed_half(Lanes a) { return Lanes(_mm_or_pd(_mm_and_pd(a.v(), _mm_set1_pd(-0.0)), _mm_set1_pd(0.5))); }
 /// Rounded toward zero to an integer; |a| < 2^31.
 inline Lanes truncated(Lanes a) { return Lanes(_mm_cvtepi32_pd(_mm_cvttpd_epi32(a.v()))); }
+/// The lanes in the other order.
+inline Lanes swapped(Lanes a) { return Lanes(_mm_shuffle_pd(a.v(), a.v(), 1)); }
 /// The slot pairs (x[0], y[0]) and (x[1], y[1]) as points.
 inline void store_points(Lanes x, Lanes y, Point_2d* out) {
   Lanes(_mm_unpacklo_pd(x.v(), y.v())).store(out[0]);
@@ -93,6 +97,7 @@ inline void store_points(Lanes x, Lanes y, Point_2d* out) {
 
 class Lanes {
  public:
+  static constexpr std::size_t width = 2;
   Lanes(double x) : v_{x, x} {}  // implicit: constants mix with lanes
   Lanes(double low, double high) : v_{low, high} {}
   static Lanes load(const double* p) { return {p[0], p[1]}; }
@@ -164,6 +169,8 @@ inline Lanes signed_half(Lanes a) { return {std::copysign(0.5, a[0]), std::copys
 inline Lanes truncated(Lanes a) {
   return {static_cast<double>(static_cast<std::int32_t>(a[0])), static_cast<double>(static_cast<std::int32_t>(a[1]))};
 }
+/// The lanes in the other order.
+inline Lanes swapped(Lanes a) { return {a[1], a[0]}; }
 /// The slot pairs (x[0], y[0]) and (x[1], y[1]) as points.
 inline void store_points(Lanes x, Lanes y, Point_2d* out) {
   out[0] = {x[0], y[0]};
@@ -171,6 +178,84 @@ inline void store_points(Lanes x, Lanes y, Point_2d* out) {
 }
 
 #endif
+
+#if POLYBLEND_SSE2_LANES && defined(__GNUC__)
+#define POLYBLEND_WIDE_LANES 1
+// Functions that pass Wide_lanes by value are inline, compiled alike in
+// every translation unit, so the ABI of such calls, which differs with and
+// without AVX, never meets code compiled the other way.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+/// Four doubles as one vector of the compiler's, for the frame's turning of
+/// four slots at a time (Blender.cpp) where the processor has AVX2: in a
+/// function compiled for it (`target("avx2")`) they are one 256-bit
+/// register, elsewhere two SSE2 registers. They are not intrinsics, so code
+/// that uses them is correct on any x86-64 processor whether or not it is
+/// inlined where AVX2 is on; each operation is the IEEE operation lane by
+/// lane, as for Lanes.
+class Wide_lanes {
+ public:
+  using Vector = double __attribute__((vector_size(32)));
+  static constexpr std::size_t width = 4;
+  Wide_lanes(double x) : v_{x, x, x, x} {}  // implicit: constants mix with lanes
+  explicit Wide_lanes(Vector v) : v_(v) {}
+  static Wide_lanes load(const double* p) {
+    Vector v;
+    std::memcpy(&v, p, sizeof v);
+    return Wide_lanes(v);
+  }
+  Vector v() const { return v_; }
+  double operator[](int i) const { return v_[i]; }
+
+ private:
+  Vector v_;
+};
+
+/// All bits set in a lane where a comparison holds, none where not.
+struct Wide_mask {
+  using Vector = std::int64_t __attribute__((vector_size(32)));
+  Vector m;
+};
+
+inline Wide_mask::Vector bits(Wide_lanes a) {
+  Wide_mask::Vector b;
+  const Wide_lanes::Vector v = a.v();
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+inline Wide_lanes from_bits(Wide_mask::Vector b) {
+  Wide_lanes::Vector v;
+  std::memcpy(&v, &b, sizeof v);
+  return Wide_lanes(v);
+}
+inline Wide_lanes operator+(Wide_lanes a, Wide_lanes b) { return Wide_lanes(a.v() + b.v()); }
+inline Wide_lanes operator-(Wide_lanes a, Wide_lanes b) { return Wide_lanes(a.v() - b.v()); }
+inline Wide_lanes operator*(Wide_lanes a, Wide_lanes b) { return Wide_lanes(a.v() * b.v()); }
+inline Wide_mask operator!=(Wide_lanes a, Wide_lanes b) { return {a.v() != b.v()}; }
+/// -a where `c` holds, a elsewhere.
+inline Wide_lanes negate_where(Wide_mask c, Wide_lanes a) { return from_bits(bits(a) ^ (c.m & bits(-0.0))); }
+/// 0.5 with the sign of a.
+inline Wide_lanes signed_half(Wide_lanes a) { return from_bits((bits(a) & bits(-0.0)) | bits(0.5)); }
+/// Rounded toward zero to an integer; |a| < 2^31.
+inline Wide_lanes truncated(Wide_lanes a) {
+  using Integers = std::int32_t __attribute__((vector_size(16)));
+  return Wide_lanes(__builtin_convertvector(__builtin_convertvector(a.v(), Integers), Wide_lanes::Vector));
+}
+/// The slot quadruples (x[i], y[i]) as points.
+inline void store_points(Wide_lanes x, Wide_lanes y, Point_2d* out) {
+  for (int i = 0; i < 4; ++i) out[i] = {x[i], y[i]};
+}
+
+#pragma GCC diagnostic pop
+#endif
+
+/// Whether the frame turns four slots at a time: with SSE2 lanes, on a
+/// processor with AVX2, unless a test turned it off (allow_wide_lanes).
+bool wide_lanes();
+/// Testing hook: with `allowed` false, Blenders made from then on turn two
+/// slots at a time, so that a test can compare both paths.
+void allow_wide_lanes(bool allowed);
 
 }  // namespace internal
 }  // namespace polyblend

@@ -155,6 +155,8 @@ std::shared_ptr<const Numeric_layout> lay_out(Hierarchy_topology topology, std::
   check_topology(layout->topology);
   lay_out_slots(*layout);
   measure_triangles(*layout);
+  internal::centre_shapes(layout->points, internal::First_ids{layout->topology.input_vertex_count()},
+                          layout->centred_inputs);
   return layout;
 }
 

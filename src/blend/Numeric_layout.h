@@ -31,6 +31,37 @@ struct alignas(64) Slot_pair {
   std::uint64_t left[2] = {0, 0};
 };
 
+/// The vertex ids 0, 1, ..., count - 1: the output polygon's.
+struct First_ids {
+  std::size_t count;
+  Vertex_id operator[](std::size_t i) const { return static_cast<Vertex_id>(i); }
+  std::size_t size() const { return count; }
+};
+
+/// The points of the vertices ids[0], ids[1], ... of every shape about the
+/// shape's centroid of them, which the placement's fits to the inputs read
+/// (Blender.cpp): per shape its centroid, and vertex i of shape s at
+/// i * n + s, so that one pass over the vertices meets every shape.
+struct Centred_shapes {
+  std::vector<Point_2d> centroid;
+  std::vector<Point_2d> points;
+};
+
+template <class Ids>
+void centre_shapes(const std::vector<Polygon_2d>& shapes, const Ids& ids, Centred_shapes& out) {
+  const std::size_t n = shapes.size(), count = ids.size();
+  out.centroid.assign(n, {0.0, 0.0});
+  out.points.resize(count * n);
+  const double inverse = 1.0 / static_cast<double>(count);
+  for (std::size_t s = 0; s < n; ++s) {
+    Point_2d& c = out.centroid[s];
+    for (std::size_t i = 0; i < count; ++i) c.x += shapes[s][ids[i]].x, c.y += shapes[s][ids[i]].y;
+    c = {c.x * inverse, c.y * inverse};
+    for (std::size_t i = 0; i < count; ++i)
+      out.points[i * n + s] = {shapes[s][ids[i]].x - c.x, shapes[s][ids[i]].y - c.y};
+  }
+}
+
 /// Triangles flat in reconstruction order, the root first and then the
 /// levels from the top down to level 1 (within a level, latest removal
 /// first), two consecutive slots per record and shape.
@@ -55,6 +86,7 @@ struct Numeric_layout {
   std::vector<unsigned char> close_angles;
 
   std::vector<Point_2d> root_midpoint;
+  Centred_shapes centred_inputs;  // the output polygon's vertices
 
   std::size_t shape_count() const { return points.size(); }
   /// The record of topology triangle t and shape s, and t's side of it.

@@ -14,6 +14,7 @@
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/svg_document.h>
 #include <polyblend/io/wkt.h>
+#include "blend/Lanes.h"  // private: the testing hook allow_wide_lanes
 
 #include <gtest/gtest.h>
 
@@ -214,6 +215,33 @@ TEST(BlendArea, DefaultBlendKeepsTheAreaOfTheSmallCorpusSets) {
     EXPECT_LE(drift, 0.03) << set;
     EXPECT_LT(drift, drift_paper) << set;
   }
+}
+
+// Where the processor has AVX2 the frame turns four slots at a time; the
+// blends are those of two at a time, bit for bit, with both triangle blends
+// and with repair, on every small corpus set.
+TEST(WideLanes, BlendTheSameBitsAsTwoAtATime) {
+  if (!internal::wide_lanes()) GTEST_SKIP() << "the frame turns two slots at a time here (no AVX2)";
+  Blender_options paper, repair;
+  paper.triangle_blend = Triangle_blend::paper;
+  repair.repair = true;
+  std::size_t compared = 0;
+  for (const std::string& set : polyblend_test::corpus_sets()) {
+    const Numeric_hierarchy& h = corpus_hierarchy(set);
+    if (h.input_vertex_count() > 500) continue;
+    for (const Blender_options& options : {Blender_options(), paper, repair}) {
+      Blender wide(h, options);
+      internal::allow_wide_lanes(false);
+      Blender pairs(h, options);
+      internal::allow_wide_lanes(true);
+      constexpr std::size_t frames = 7;
+      for (std::size_t k = 0; k < frames; ++k, ++compared) {
+        const std::vector<double> w = morph_through_shapes(h.shape_count(), k, frames);
+        ASSERT_EQ(wide.blend(w, k % 2 == 1), pairs.blend(w, k % 2 == 1)) << set << ", frame " << k;
+      }
+    }
+  }
+  EXPECT_GT(compared, 100u);
 }
 
 // On glyphs of one letter in several fonts, the default blends within 2% of
