@@ -46,43 +46,39 @@ void Indexed_ring::start(Vertex_id u, Vertex_id v, Vertex_id w) {
 
 void Indexed_ring::insert_after(Vertex_id u, Vertex_id v, const Point_2d& p) {
   const Vertex_id w = next_[u];
-  unindex_edge(u);
   link(u, v), link(v, w);
   set(v, p);
-  index_edge(u), index_edge(v);
+  refit_edge(u), index_edge(v);
   ++size_;
   refresh_shadows_around(v);
 }
 
 void Indexed_ring::take_over(Vertex_id u, Vertex_id v) {
   const Vertex_id x = next_[u];
-  unindex_edge(u), unindex_edge(x);
+  unindex_edge(x);
   link(u, v), link(v, next_[x]);
   next_[x] = prev_[x] = none;
   refresh_shadow(x);
   set(v, at(x));
-  index_edge(u), index_edge(v);
+  refit_edge(u), index_edge(v);
   refresh_shadows_around(v);
 }
 
 void Indexed_ring::unlink(Vertex_id x) {
   const Vertex_id a = prev_[x], b = next_[x];
-  unindex_edge(a), unindex_edge(x);
+  unindex_edge(x);
   link(a, b);
   next_[x] = prev_[x] = none;
   refresh_shadow(x);
-  index_edge(a);
+  refit_edge(a);
   --size_;
   refresh_shadow(a), refresh_shadow(b);
   touched_.insert(touched_.end(), {a, b});
 }
 
 void Indexed_ring::move(Vertex_id v, const Point_2d& p) {
-  unindex_edge(prev_[v]);
-  unindex_edge(v);
   set(v, p);
-  index_edge(prev_[v]);
-  index_edge(v);
+  refit_edge(prev_[v]), refit_edge(v);
   refresh_shadow(prev_[v]), refresh_shadow(next_[v]);
 }
 
@@ -91,7 +87,7 @@ void Indexed_ring::index_afresh(const std::vector<Vertex_id>& ring) {
   std::fill(guarded_.begin(), guarded_.end(), 0);
   std::vector<Indexed_edge> ring_edges;
   ring_edges.reserve(ring.size());
-  for (Vertex_id v : ring) box_[v] = edge_box(v, next_[v]), ring_edges.push_back({box_[v], v});
+  for (Vertex_id v : ring) box_[v] = loose_box(edge_box(v, next_[v])), ring_edges.push_back({box_[v], v});
   edges_ = Rtree(ring_edges.begin(), ring_edges.end());
 }
 
@@ -100,9 +96,38 @@ Indexed_ring::Box Indexed_ring::edge_box(Vertex_id a, Vertex_id b) const {
   return Box(Box_point(std::min(p.x, q.x), std::min(p.y, q.y)), Box_point(std::max(p.x, q.x), std::max(p.y, q.y)));
 }
 
+// An edge or a shadow is indexed with its box grown on every side by a
+// thirty-second of its width plus height: the small moves of its vertices,
+// the pull-back's bisection steps above all, then leave it inside, and the
+// index does not change. Queries find a few more candidates, which the
+// exact tests turn down. (Of the margins 1/8 to 1/64, 1/32 repaired the
+// corpus frames fastest.)
+Indexed_ring::Box Indexed_ring::loose_box(const Box& b) {
+  const double width = b.max_corner().get<0>() - b.min_corner().get<0>();
+  const double height = b.max_corner().get<1>() - b.min_corner().get<1>();
+  const double margin = 0.03125 * (width + height);
+  return Box(Box_point(b.min_corner().get<0>() - margin, b.min_corner().get<1>() - margin),
+             Box_point(b.max_corner().get<0>() + margin, b.max_corner().get<1>() + margin));
+}
+
+bool Indexed_ring::covers(const Box& outer, const Box& inner) {
+  return outer.min_corner().get<0>() <= inner.min_corner().get<0>() &&
+         outer.min_corner().get<1>() <= inner.min_corner().get<1>() &&
+         inner.max_corner().get<0>() <= outer.max_corner().get<0>() &&
+         inner.max_corner().get<1>() <= outer.max_corner().get<1>();
+}
+
 void Indexed_ring::index_edge(Vertex_id a) {
-  box_[a] = edge_box(a, next_[a]);
+  box_[a] = loose_box(edge_box(a, next_[a]));
   edges_.insert({box_[a], a});
+}
+
+// After a move of its ends or a change of its end: indexed again only when
+// it left its indexed box.
+void Indexed_ring::refit_edge(Vertex_id a) {
+  if (covers(box_[a], edge_box(a, next_[a]))) return;
+  unindex_edge(a);
+  index_edge(a);
 }
 
 // Whether the segment a -> b, an edge of the ring or about to become one,
@@ -155,10 +180,11 @@ bool Indexed_ring::segment_meets_shadow(Vertex_id a, Vertex_id b, Vertex_id repl
 // changed; a dropped vertex's shadow goes.
 void Indexed_ring::refresh_shadow(Vertex_id v) {
   if (!guarded_[v]) return;
+  if (alive(v) && covers(shadow_box_[v], edge_box(prev_[v], next_[v]))) return;
   shadows_.remove(Indexed_edge{shadow_box_[v], v});
   guarded_[v] = alive(v);
   if (!guarded_[v]) return;
-  shadow_box_[v] = edge_box(prev_[v], next_[v]);
+  shadow_box_[v] = loose_box(edge_box(prev_[v], next_[v]));
   shadows_.insert({shadow_box_[v], v});
 }
 
@@ -174,7 +200,7 @@ void Indexed_ring::guard_if_clear(Vertex_id v) {
   if (clear == static_cast<bool>(guarded_[v])) return;
   if (clear) {
     guarded_[v] = 1;
-    shadow_box_[v] = edge_box(prev_[v], next_[v]);
+    shadow_box_[v] = loose_box(edge_box(prev_[v], next_[v]));
     shadows_.insert({shadow_box_[v], v});
     unguarded_.erase(std::find(unguarded_.begin(), unguarded_.end(), v));
   } else {

@@ -100,7 +100,10 @@ class Indexed_ring {
   using Rtree = boost::geometry::index::rtree<Indexed_edge, boost::geometry::index::quadratic<16>>;
 
   Box edge_box(Vertex_id a, Vertex_id b) const;
+  static Box loose_box(const Box& b);
+  static bool covers(const Box& outer, const Box& inner);
   void index_edge(Vertex_id a);
+  void refit_edge(Vertex_id a);
   void unindex_edge(Vertex_id a) { edges_.remove(Indexed_edge{box_[a], a}); }
   void link(Vertex_id a, Vertex_id b) {
     next_[a] = b;
@@ -115,7 +118,7 @@ class Indexed_ring {
   double* state_ = nullptr;
   std::size_t input_vertex_count_;
   std::vector<Vertex_id> next_, prev_;
-  std::vector<Box> box_;  // of the edge that starts at each id
+  std::vector<Box> box_;  // the indexed box of the edge that starts at each id (loose_box)
   Rtree edges_;
   std::size_t size_ = 0;
   std::vector<Box> shadow_box_;

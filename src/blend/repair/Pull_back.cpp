@@ -1,5 +1,7 @@
 #include "blend/repair/Pull_back.h"
 
+#include <algorithm>
+
 namespace polyblend::internal::repair {
 
 void Pull_back::add(Vertex_id v, const Point_2d& from, const Point_2d& to) {
@@ -21,8 +23,16 @@ std::vector<std::size_t> Pull_back::offenders(const std::vector<std::size_t>& ca
     if (k != npos && !marked_[k]) marked_[k] = 1, out.push_back(k);
   };
   // An edge and the edges it meets, a shadow's three vertices and the
-  // edges it meets.
+  // edges it meets. Neighbouring movers share edges and shadows: each is
+  // tested once, since a second test would find what the first found.
+  if (++stamp_ == 0) {  // after 2^32 calls
+    std::fill(edge_tested_.begin(), edge_tested_.end(), 0);
+    std::fill(shadow_tested_.begin(), shadow_tested_.end(), 0);
+    stamp_ = 1;
+  }
   const auto test_edge = [&](Vertex_id a) {
+    if (edge_tested_[a] == stamp_) return;
+    edge_tested_[a] = stamp_;
     meeting_.clear();
     if (ring_.edge_meets(a, &meeting_)) {
       add(a), add(ring_.next(a));
@@ -35,6 +45,8 @@ std::vector<std::size_t> Pull_back::offenders(const std::vector<std::size_t>& ca
     }
   };
   const auto test_shadow = [&](Vertex_id x) {
+    if (shadow_tested_[x] == stamp_) return;
+    shadow_tested_[x] = stamp_;
     meeting_.clear();
     if (!ring_.guarded(x) || !ring_.shadow_meets(x, &meeting_)) return;
     add(ring_.prev(x)), add(x), add(ring_.next(x));

@@ -7,6 +7,7 @@
 #include "blend/repair/Indexed_ring.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace polyblend::internal::repair {
@@ -18,7 +19,8 @@ class Pull_back {
   /// Bisection steps of a pull-back: the factor to 2^-24.
   static constexpr int bisection_steps = 24;
 
-  Pull_back(Indexed_ring& ring, std::size_t vertex_count) : ring_(ring), mover_of_(vertex_count, npos) {}
+  Pull_back(Indexed_ring& ring, std::size_t vertex_count)
+      : ring_(ring), mover_of_(vertex_count, npos), edge_tested_(vertex_count, 0), shadow_tested_(vertex_count, 0) {}
 
   /// No movers.
   void clear() { movers_.clear(), fallback_.clear(), target_.clear(); }
@@ -43,6 +45,10 @@ class Pull_back {
   std::vector<std::size_t> mover_of_;  // per vertex id: its index in `movers_`, or npos
   std::vector<char> marked_;           // per mover
   std::vector<Vertex_id> meeting_;
+  // Per vertex id: the offenders() call that last tested the edge starting
+  // there, and the shadow of the vertex.
+  std::vector<std::uint32_t> edge_tested_, shadow_tested_;
+  std::uint32_t stamp_ = 0;
 };
 
 }  // namespace polyblend::internal::repair
