@@ -1,16 +1,17 @@
-// polyblend internal: a uniform grid over boxes, for the local exact tests.
+// polyblend internal: a uniform grid over boxes, for the local exact tests
+// of the construction and of the blend's repair.
 //
 // Vertices and edges are stored in every cell their (conservative) bounding
 // box overlaps, so a query by box finds every item whose exact geometry can
 // meet the query's exact geometry; the exact predicates then decide. Cell
 // indices come from one monotone function of the box bounds, which keeps the
 // lookup conservative even when a bound lies outside the grid's extent.
+// A box is anything with xmin(), ymin(), xmax() and ymax() (CGAL::Bbox_2,
+// or the repair's own), so that the grid needs no CGAL.
 #ifndef POLYBLEND_INTERNAL_BBOX_GRID_H
 #define POLYBLEND_INTERNAL_BBOX_GRID_H
 
 #include <polyblend/base/Hierarchy_topology.h>
-
-#include <CGAL/Bbox_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,19 +23,23 @@ namespace internal {
 
 class Bbox_grid {
  public:
-  /// An empty grid of about `cells` cells over `extent`.
-  void reset(const CGAL::Bbox_2& extent, std::size_t cells) {
+  /// An empty grid of about `cells` cells over `extent`. The cells keep
+  /// their memory, for the next items.
+  template <class Box>
+  void reset(const Box& extent, std::size_t cells) {
     side_ = std::max<int>(1, static_cast<int>(std::sqrt(static_cast<double>(std::max<std::size_t>(cells, 1)))));
     x0_ = extent.xmin();
     y0_ = extent.ymin();
     const double w = extent.xmax() - extent.xmin(), h = extent.ymax() - extent.ymin();
     inv_x_ = w > 0 ? side_ / w : 0.0;
     inv_y_ = h > 0 ? side_ / h : 0.0;
-    cells_.assign(static_cast<std::size_t>(side_) * side_, Cell{});
+    cells_.resize(static_cast<std::size_t>(side_) * side_);
+    for (Cell& c : cells_) c.clear();
     for (auto& slot : where_) slot = Range{};
   }
 
-  void insert(Vertex_id id, const CGAL::Bbox_2& box) {
+  template <class Box>
+  void insert(Vertex_id id, const Box& box) {
     if (id >= where_.size()) where_.resize(id + 1);
     const Range r = range_of(box);
     where_[id] = r;
@@ -42,7 +47,9 @@ class Bbox_grid {
       for (int i = r.i0; i <= r.i1; ++i) cell(i, j).push_back(id);
   }
 
+  /// Takes the item out; an id never inserted, or erased, is no item.
   void erase(Vertex_id id) {
+    if (id >= where_.size()) return;
     Range& r = where_[id];
     for (int j = r.j0; j <= r.j1; ++j)
       for (int i = r.i0; i <= r.i1; ++i) {
@@ -56,8 +63,8 @@ class Bbox_grid {
 
   /// Calls f(id) once for every item whose box may meet `box`; stops early
   /// when f returns true, and then returns true.
-  template <class F>
-  bool any_of(const CGAL::Bbox_2& box, F&& f) {
+  template <class Box, class F>
+  bool any_of(const Box& box, F&& f) {
     const Range r = range_of(box);
     if (++stamp_ == 0) {
       std::fill(seen_.begin(), seen_.end(), 0);
@@ -85,7 +92,8 @@ class Bbox_grid {
     if (t >= side_) return side_ - 1;
     return static_cast<int>(t);
   }
-  Range range_of(const CGAL::Bbox_2& b) const {
+  template <class Box>
+  Range range_of(const Box& b) const {
     return {clamp_index((b.xmin() - x0_) * inv_x_), clamp_index((b.xmax() - x0_) * inv_x_),
             clamp_index((b.ymin() - y0_) * inv_y_), clamp_index((b.ymax() - y0_) * inv_y_)};
   }

@@ -10,6 +10,7 @@
 #include <polyblend/internal/Alive_ring.h>
 #include <polyblend/internal/Bbox_grid.h>
 
+#include <CGAL/Bbox_2.h>
 #include <CGAL/enum.h>
 
 #include <cstddef>

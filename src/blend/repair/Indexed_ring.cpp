@@ -7,8 +7,6 @@
 
 namespace polyblend::internal::repair {
 
-namespace bgi = boost::geometry::index;
-
 Indexed_ring::Indexed_ring(std::size_t vertex_count, std::size_t input_vertex_count)
     : input_vertex_count_(input_vertex_count),
       next_(vertex_count, none),
@@ -19,8 +17,9 @@ Indexed_ring::Indexed_ring(std::size_t vertex_count, std::size_t input_vertex_co
 
 void Indexed_ring::reset(double* state) {
   state_ = state;
-  edges_.clear();
-  shadows_.clear();
+  size_ = indexed_size_ = 0;
+  edges_.reset(Box{0, 0, 0, 0}, 1);
+  shadows_.reset(Box{0, 0, 0, 0}, 1);
   std::fill(guarded_.begin(), guarded_.end(), 0);
   unguarded_.clear();
   touched_.clear();
@@ -51,6 +50,7 @@ void Indexed_ring::insert_after(Vertex_id u, Vertex_id v, const Point_2d& p) {
   refit_edge(u), index_edge(v);
   ++size_;
   refresh_shadows_around(v);
+  if (size_ > 2 * indexed_size_) index_grids(v);
 }
 
 void Indexed_ring::take_over(Vertex_id u, Vertex_id v) {
@@ -83,17 +83,38 @@ void Indexed_ring::move(Vertex_id v, const Point_2d& p) {
 }
 
 void Indexed_ring::index_afresh(const std::vector<Vertex_id>& ring) {
-  shadows_.clear();
   std::fill(guarded_.begin(), guarded_.end(), 0);
-  std::vector<Indexed_edge> ring_edges;
-  ring_edges.reserve(ring.size());
-  for (Vertex_id v : ring) box_[v] = loose_box(edge_box(v, next_[v])), ring_edges.push_back({box_[v], v});
-  edges_ = Rtree(ring_edges.begin(), ring_edges.end());
+  for (Vertex_id v : ring) box_[v] = loose_box(edge_box(v, next_[v]));
+  index_grids(ring.front());
+}
+
+// Lays the grids out anew over the indexed boxes of the ring through v,
+// with four cells per edge of the ring (of one, two and four, four repaired
+// the 20,000-vertex frames fastest): the ring grows level by level, and a
+// grid laid out for the coarse polygon would hold the fine one's edges in
+// few cells.
+void Indexed_ring::index_grids(Vertex_id v) {
+  Box extent = box_[v];
+  Vertex_id a = v;
+  do {
+    const Box& b = box_[a];
+    extent = {std::min(extent.x0, b.x0), std::min(extent.y0, b.y0), std::max(extent.x1, b.x1),
+              std::max(extent.y1, b.y1)};
+    a = next_[a];
+  } while (a != v);
+  edges_.reset(extent, 4 * size_);
+  shadows_.reset(extent, 4 * size_);
+  do {
+    edges_.insert(a, box_[a]);
+    if (guarded_[a]) shadows_.insert(a, shadow_box_[a]);
+    a = next_[a];
+  } while (a != v);
+  indexed_size_ = size_;
 }
 
 Indexed_ring::Box Indexed_ring::edge_box(Vertex_id a, Vertex_id b) const {
   const Point_2d p = at(a), q = at(b);
-  return Box(Box_point(std::min(p.x, q.x), std::min(p.y, q.y)), Box_point(std::max(p.x, q.x), std::max(p.y, q.y)));
+  return {std::min(p.x, q.x), std::min(p.y, q.y), std::max(p.x, q.x), std::max(p.y, q.y)};
 }
 
 // An edge or a shadow is indexed with its box grown on every side by a
@@ -103,23 +124,17 @@ Indexed_ring::Box Indexed_ring::edge_box(Vertex_id a, Vertex_id b) const {
 // exact tests turn down. (Of the margins 1/8 to 1/64, 1/32 repaired the
 // corpus frames fastest.)
 Indexed_ring::Box Indexed_ring::loose_box(const Box& b) {
-  const double width = b.max_corner().get<0>() - b.min_corner().get<0>();
-  const double height = b.max_corner().get<1>() - b.min_corner().get<1>();
-  const double margin = 0.03125 * (width + height);
-  return Box(Box_point(b.min_corner().get<0>() - margin, b.min_corner().get<1>() - margin),
-             Box_point(b.max_corner().get<0>() + margin, b.max_corner().get<1>() + margin));
+  const double margin = 0.03125 * ((b.x1 - b.x0) + (b.y1 - b.y0));
+  return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin};
 }
 
 bool Indexed_ring::covers(const Box& outer, const Box& inner) {
-  return outer.min_corner().get<0>() <= inner.min_corner().get<0>() &&
-         outer.min_corner().get<1>() <= inner.min_corner().get<1>() &&
-         inner.max_corner().get<0>() <= outer.max_corner().get<0>() &&
-         inner.max_corner().get<1>() <= outer.max_corner().get<1>();
+  return outer.x0 <= inner.x0 && outer.y0 <= inner.y0 && inner.x1 <= outer.x1 && inner.y1 <= outer.y1;
 }
 
 void Indexed_ring::index_edge(Vertex_id a) {
   box_[a] = loose_box(edge_box(a, next_[a]));
-  edges_.insert({box_[a], a});
+  edges_.insert(a, box_[a]);
 }
 
 // After a move of its ends or a change of its end: indexed again only when
@@ -136,18 +151,16 @@ void Indexed_ring::refit_edge(Vertex_id a) {
 template <std::size_t K>
 bool Indexed_ring::segment_meets(Vertex_id a, Vertex_id b, const Vertex_id (&skip)[K],
                                  std::vector<Vertex_id>* meeting) {
-  hits_.clear();
-  edges_.query(bgi::intersects(edge_box(a, b)), std::back_inserter(hits_));
   bool met = false;
   const Point_2d p = at(a), q = at(b);
-  for (const Indexed_edge& hit : hits_) {
-    const Vertex_id c = hit.second, d = next_[c];
-    if (std::find(std::begin(skip), std::end(skip), c) != std::end(skip)) continue;
-    if (!polygon_edges_meet(p, q, at(c), at(d), c == b, d == a)) continue;
+  edges_.any_of(edge_box(a, b), [&](Vertex_id c) {
+    const Vertex_id d = next_[c];
+    if (std::find(std::begin(skip), std::end(skip), c) != std::end(skip)) return false;
+    if (!polygon_edges_meet(p, q, at(c), at(d), c == b, d == a)) return false;
     met = true;
-    if (!meeting) return true;
-    meeting->push_back(c);
-  }
+    if (meeting) meeting->push_back(c);
+    return meeting == nullptr;  // the first answers a yes-or-no question
+  });
   return met;
 }
 
@@ -162,17 +175,15 @@ bool Indexed_ring::shadow_meets(Vertex_id x, std::vector<Vertex_id>* meeting) {
 }
 
 bool Indexed_ring::segment_meets_shadow(Vertex_id a, Vertex_id b, Vertex_id replaced, std::vector<Vertex_id>* meeting) {
-  shadow_hits_.clear();
-  shadows_.query(bgi::intersects(edge_box(a, b)), std::back_inserter(shadow_hits_));
   bool met = false;
-  for (const Indexed_edge& hit : shadow_hits_) {
-    const Vertex_id x = hit.second, c = prev_[x], d = next_[x];
-    if (x == a || x == b || x == replaced) continue;
-    if (!polygon_edges_meet(at(a), at(b), at(c), at(d), b == c, d == a)) continue;
+  shadows_.any_of(edge_box(a, b), [&](Vertex_id x) {
+    const Vertex_id c = prev_[x], d = next_[x];
+    if (x == a || x == b || x == replaced) return false;
+    if (!polygon_edges_meet(at(a), at(b), at(c), at(d), b == c, d == a)) return false;
     met = true;
-    if (!meeting) return true;
-    meeting->push_back(x);
-  }
+    if (meeting) meeting->push_back(x);
+    return meeting == nullptr;
+  });
   return met;
 }
 
@@ -181,11 +192,11 @@ bool Indexed_ring::segment_meets_shadow(Vertex_id a, Vertex_id b, Vertex_id repl
 void Indexed_ring::refresh_shadow(Vertex_id v) {
   if (!guarded_[v]) return;
   if (alive(v) && covers(shadow_box_[v], edge_box(prev_[v], next_[v]))) return;
-  shadows_.remove(Indexed_edge{shadow_box_[v], v});
+  shadows_.erase(v);
   guarded_[v] = alive(v);
   if (!guarded_[v]) return;
   shadow_box_[v] = loose_box(edge_box(prev_[v], next_[v]));
-  shadows_.insert({shadow_box_[v], v});
+  shadows_.insert(v, shadow_box_[v]);
 }
 
 void Indexed_ring::refresh_shadows_around(Vertex_id v) {
@@ -201,10 +212,10 @@ void Indexed_ring::guard_if_clear(Vertex_id v) {
   if (clear) {
     guarded_[v] = 1;
     shadow_box_[v] = loose_box(edge_box(prev_[v], next_[v]));
-    shadows_.insert({shadow_box_[v], v});
+    shadows_.insert(v, shadow_box_[v]);
     unguarded_.erase(std::find(unguarded_.begin(), unguarded_.end(), v));
   } else {
-    shadows_.remove(Indexed_edge{shadow_box_[v], v});
+    shadows_.erase(v);
     guarded_[v] = 0;
     unguarded_.push_back(v);
   }

@@ -1,17 +1,13 @@
 // polyblend internals: the level polygon of the repair, as a ring over
 // vertex ids whose edges, and the guarded shadows of whose inserted
-// vertices, are indexed in R-trees (doc/blending.md, "Self-intersection
+// vertices, are indexed in uniform grids (doc/blending.md, "Self-intersection
 // repair").
 #ifndef POLYBLEND_SRC_BLEND_REPAIR_INDEXED_RING_H
 #define POLYBLEND_SRC_BLEND_REPAIR_INDEXED_RING_H
 
 #include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Point_2d.h>
-
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/box.hpp>
-#include <boost/geometry/geometries/point.hpp>
-#include <boost/geometry/index/rtree.hpp>
+#include <polyblend/internal/Bbox_grid.h>
 
 #include <cstddef>
 #include <utility>
@@ -94,17 +90,21 @@ class Indexed_ring {
   void guard_waiting();
 
  private:
-  using Box_point = boost::geometry::model::point<double, 2, boost::geometry::cs::cartesian>;
-  using Box = boost::geometry::model::box<Box_point>;
-  using Indexed_edge = std::pair<Box, Vertex_id>;  // an edge by the id it starts at
-  using Rtree = boost::geometry::index::rtree<Indexed_edge, boost::geometry::index::quadratic<16>>;
+  struct Box {
+    double x0, y0, x1, y1;
+    double xmin() const { return x0; }
+    double ymin() const { return y0; }
+    double xmax() const { return x1; }
+    double ymax() const { return y1; }
+  };
 
   Box edge_box(Vertex_id a, Vertex_id b) const;
   static Box loose_box(const Box& b);
   static bool covers(const Box& outer, const Box& inner);
   void index_edge(Vertex_id a);
   void refit_edge(Vertex_id a);
-  void unindex_edge(Vertex_id a) { edges_.remove(Indexed_edge{box_[a], a}); }
+  void unindex_edge(Vertex_id a) { edges_.erase(a); }
+  void index_grids(Vertex_id v);
   void link(Vertex_id a, Vertex_id b) {
     next_[a] = b;
     prev_[b] = a;
@@ -119,14 +119,14 @@ class Indexed_ring {
   std::size_t input_vertex_count_;
   std::vector<Vertex_id> next_, prev_;
   std::vector<Box> box_;  // the indexed box of the edge that starts at each id (loose_box)
-  Rtree edges_;
+  Bbox_grid edges_;       // edges by the id they start at
   std::size_t size_ = 0;
+  std::size_t indexed_size_ = 0;  // the ring's size when the grids were laid out
   std::vector<Box> shadow_box_;
   std::vector<char> guarded_;
-  Rtree shadows_;
+  Bbox_grid shadows_;                 // guarded shadows by their vertex
   std::vector<Vertex_id> unguarded_;  // alive inserted vertices whose shadows are not guarded (yet)
   std::vector<Vertex_id> touched_;    // vertices whose shadows the changes since guard_clear_shadows changed
-  std::vector<Indexed_edge> hits_, shadow_hits_;
 };
 
 }  // namespace polyblend::internal::repair
