@@ -1,10 +1,11 @@
 // polyblend private: two doubles side by side, the number type of the blend
 // formulas (src/blend/blend_triangle.h) in the Blender. The frame blends and
-// turns two slots at a time, and moves points as (x, y) pairs.
+// turns two slots at a time, and moves points as (x, y) pairs; where the
+// processor has AVX2 it turns four at a time, in Wide_lanes.
 //
 // On x86-64 the lanes are one SSE2 register (every x86-64 processor has
 // SSE2); elsewhere, or with POLYBLEND_PORTABLE_LANES defined, they are two
-// doubles that the compiler may vectorise as it can. Both give the same
+// doubles that the compiler may vectorise as it can. All give the same
 // results: each operation is the IEEE operation lane by lane.
 //
 // Loads and stores are aligned, so that loads fold into the arithmetic: the
