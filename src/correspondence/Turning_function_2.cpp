@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace polyblend {
 
@@ -476,14 +477,16 @@ using Spectrum = std::vector<std::complex<double>>;
 
 // The buffers of the grid. Grids up to `kept_grid` shifts (those of d_max on
 // its resampled copies, and of outlines up to 20,000 vertices) keep theirs
-// per thread, some 24 MB at most: a distance would otherwise spend more time
+// per thread, some 28 MB at most: a distance would otherwise spend more time
 // having fresh memory mapped than computing. Larger grids free theirs.
 constexpr std::size_t kept_grid = std::size_t(1) << 18;
 
 struct Grid_workspace {
   Eigen::FFT<double> fft;
-  std::size_t kernel_grid = 0;
-  Spectrum kernel;  // the transform of B on the grid
+  // The transforms of B on the grids used so far, one per size: a distance
+  // refines its grid, and the next starts coarse again.
+  std::vector<std::pair<std::size_t, Spectrum>> kernels;
+  const Spectrum* kernel = nullptr;  // on the current grid
   std::vector<double> p_linear, p_magnitude, q_linear, q_magnitude, scratch;
   Spectrum fx, fy;
   std::vector<double> convolved, near, inside, value, error, padded;
@@ -599,7 +602,7 @@ void correlation(Grid_workspace& w, const std::vector<double>& x, const std::vec
   w.fft.fwd(w.fy, y);
   for (std::size_t k = 0; k < w.fx.size(); ++k) {
     w.fx[k] *= std::conj(w.fy[k]);
-    if (with_kernel) w.fx[k] *= w.kernel[k];
+    if (with_kernel) w.fx[k] *= (*w.kernel)[k];
   }
   w.fft.inv(out, w.fx, static_cast<Eigen::Index>(x.size()));
 }
@@ -633,14 +636,18 @@ struct Grid_bounds {
 Grid_bounds grid_bounds(const Turning_function& P, const Turning_function& Q, const std::vector<double>& d,
                         const std::vector<double>& e, std::size_t grid, Grid_workspace& w) {
   const double h = 1.0 / static_cast<double>(grid);
-  if (w.kernel_grid != grid) {
+  const auto kept = std::find_if(w.kernels.begin(), w.kernels.end(), [&](const auto& k) { return k.first == grid; });
+  if (kept != w.kernels.end()) {
+    w.kernel = &kept->second;
+  } else {
     w.scratch.resize(grid);
     for (std::size_t k = 0; k < grid; ++k) {
       const double x = static_cast<double>(k) * h;
       w.scratch[k] = 0.5 * x * x - 0.5 * x + 1.0 / 12.0;
     }
-    w.fft.fwd(w.kernel, w.scratch);
-    w.kernel_grid = grid;
+    w.kernels.emplace_back(grid, Spectrum());
+    w.fft.fwd(w.kernels.back().second, w.scratch);
+    w.kernel = &w.kernels.back().second;
   }
   const double variance_p = spread_jumps(P.breakpoints, d, grid, w.p_linear, w.p_magnitude);
   const double variance_q = spread_jumps(Q.breakpoints, e, grid, w.q_linear, w.q_magnitude);
