@@ -47,11 +47,14 @@ Json triangle_json(const Hierarchy_triangle& t) {
               {"parent", t.parent == Hierarchy_triangle::no_parent ? Json(nullptr) : Json(t.parent)}};
 }
 
-// One element per line keeps large files readable and diffable.
-void write_array(std::ostream& out, const char* name, const std::vector<Json>& items, bool last) {
+// One element per line keeps large files readable and diffable. Each is
+// made and written in turn, `item(i)` for i < `count`: a document of all of
+// them would take several times the memory of the text.
+template <class Item>
+void write_array(std::ostream& out, const char* name, std::size_t count, const Item& item, bool last) {
   out << "  \"" << name << "\": [";
-  for (std::size_t i = 0; i < items.size(); ++i) out << (i ? ",\n    " : "\n    ") << items[i].dump();
-  out << (items.empty() ? "]" : "\n  ]") << (last ? "\n" : ",\n");
+  for (std::size_t i = 0; i < count; ++i) out << (i ? ",\n    " : "\n    ") << item(i).dump();
+  out << (count == 0 ? "]" : "\n  ]") << (last ? "\n" : ",\n");
 }
 
 // ----- reading -----------------------------------------------------------
@@ -334,18 +337,19 @@ void write_hierarchy_json(std::ostream& out, const Hierarchy_document& doc) {
       << "  \"input_vertex_count\": " << t.input_vertex_count() << ",\n"
       << "  \"vertex_count\": " << t.vertex_count() << ",\n"
       << "  \"level_count\": " << t.level_count() << ",\n";
-  std::vector<Json> shapes;
-  for (const auto& shape : doc.points) {
-    Json points = Json::array();
-    for (const auto& xy : shape) points.push_back(Json::array({coordinate_json(xy[0]), coordinate_json(xy[1])}));
-    shapes.push_back(std::move(points));
-  }
-  write_array(out, "points", shapes, false);
-  std::vector<Json> events, triangles;
-  for (const auto& e : t.events()) events.push_back(event_json(e));
-  for (const auto& tri : t.triangles()) triangles.push_back(triangle_json(tri));
-  write_array(out, "events", events, false);
-  write_array(out, "triangles", triangles, false);
+  write_array(
+      out, "points", doc.points.size(),
+      [&](std::size_t s) {
+        Json points = Json::array();
+        for (const auto& xy : doc.points[s])
+          points.push_back(Json::array({coordinate_json(xy[0]), coordinate_json(xy[1])}));
+        return points;
+      },
+      false);
+  write_array(
+      out, "events", t.events().size(), [&](std::size_t i) { return event_json(t.events()[i]); }, false);
+  write_array(
+      out, "triangles", t.triangles().size(), [&](std::size_t i) { return triangle_json(t.triangles()[i]); }, false);
   out << "  \"root\": " << t.root() << "\n}\n";
 }
 
