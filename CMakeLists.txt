@@ -100,6 +100,11 @@ target_link_libraries(polyblend_numeric PRIVATE $<BUILD_INTERFACE:nlohmann_json:
 # on to the link of its users (cmake/polyblendConfig.cmake.in finds it).
 target_link_libraries(polyblend_numeric PRIVATE pugixml::pugixml)
 target_compile_options(polyblend_numeric PRIVATE -Wall -Wextra)
+# The frame's four-slot lanes (src/blend/Lanes.h) pass 32-byte vectors
+# between inline functions of this one file; GCC's notes that such calls
+# change ABI with AVX concern calls between files built differently, which
+# these never are.
+set_source_files_properties(src/blend/Blender.cpp PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 if(POLYBLEND_PORTABLE_LANES)
   target_compile_definitions(polyblend_numeric PRIVATE POLYBLEND_PORTABLE_LANES)
 endif()

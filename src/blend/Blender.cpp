@@ -16,12 +16,6 @@
 #include <string>
 #include <type_traits>
 
-#if POLYBLEND_WIDE_LANES
-// The instances of the templates below that pass Wide_lanes by value are
-// inline as well (src/blend/Lanes.h).
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-
 namespace polyblend {
 
 namespace {

@@ -19,6 +19,13 @@
 
 namespace polyblend::internal {
 
+/// Whether the frame turns four slots at a time (src/blend/Lanes.h): with
+/// SSE2 lanes, on a processor with AVX2, unless a test turned it off.
+bool wide_lanes();
+/// Testing hook: with `allowed` false, Blenders made from then on turn two
+/// slots at a time, so that a test can compare both paths.
+void allow_wide_lanes(bool allowed);
+
 class Blender_engine {
  public:
   Blender_engine(const Numeric_hierarchy& hierarchy, const Blender_options& options);

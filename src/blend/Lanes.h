@@ -182,11 +182,6 @@ inline void store_points(Lanes x, Lanes y, Point_2d* out) {
 
 #if POLYBLEND_SSE2_LANES && defined(__GNUC__)
 #define POLYBLEND_WIDE_LANES 1
-// Functions that pass Wide_lanes by value are inline, compiled alike in
-// every translation unit, so the ABI of such calls, which differs with and
-// without AVX, never meets code compiled the other way.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 /// Four doubles as one vector of the compiler's, for the frame's turning of
 /// four slots at a time (Blender.cpp) where the processor has AVX2: in a
@@ -248,15 +243,7 @@ inline void store_points(Wide_lanes x, Wide_lanes y, Point_2d* out) {
   for (int i = 0; i < 4; ++i) out[i] = {x[i], y[i]};
 }
 
-#pragma GCC diagnostic pop
 #endif
-
-/// Whether the frame turns four slots at a time: with SSE2 lanes, on a
-/// processor with AVX2, unless a test turned it off (allow_wide_lanes).
-bool wide_lanes();
-/// Testing hook: with `allowed` false, Blenders made from then on turn two
-/// slots at a time, so that a test can compare both paths.
-void allow_wide_lanes(bool allowed);
 
 }  // namespace internal
 }  // namespace polyblend

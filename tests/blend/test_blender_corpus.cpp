@@ -14,7 +14,7 @@
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/svg_document.h>
 #include <polyblend/io/wkt.h>
-#include "blend/Lanes.h"  // private: the testing hook allow_wide_lanes
+#include "blend/Blender_engine.h"  // private: the testing hook allow_wide_lanes
 
 #include <gtest/gtest.h>
 
