@@ -16,6 +16,17 @@ namespace polyblend {
 
 namespace {
 
+// The words of `line` between the characters that `>>` on a stream takes for
+// space in the "C" locale. A stream per line cost a fifth of reading a file.
+void split_words(const std::string& line, std::vector<std::string>& words) {
+  constexpr const char* space = " \t\n\v\f\r";
+  for (std::size_t at = line.find_first_not_of(space); at != std::string::npos;) {
+    const std::size_t end = line.find_first_of(space, at);
+    words.emplace_back(line, at, end == std::string::npos ? std::string::npos : end - at);
+    at = end == std::string::npos ? end : line.find_first_not_of(space, end);
+  }
+}
+
 // Splits the stream into whitespace-separated tokens, keeping line numbers.
 class Token_reader {
  public:
@@ -27,10 +38,9 @@ class Token_reader {
       if (!std::getline(in_, line)) return false;
       ++line_;
       if (line.find('\0') != std::string::npos) fail(line_, "binary data (a NUL byte)");
-      std::istringstream words(line);
       pending_.clear();
       cursor_ = 0;
-      for (std::string w; words >> w;) pending_.push_back(w);
+      split_words(line, pending_);
     }
     token = pending_[cursor_++];
     return true;

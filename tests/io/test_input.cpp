@@ -58,6 +58,17 @@ TEST(Poly_reader, ReadsWhatItWrites) {
   EXPECT_EQ(read_poly(text, "memory"), p);
 }
 
+// Words are split at every character that a stream in the "C" locale takes
+// for space: tabs, carriage returns (CRLF files), vertical tabs, form feeds,
+// runs of them and space at either end of a line; a line of space only is
+// empty, and the line numbers still count it.
+TEST(Poly_reader, AnySpaceSeparatesWords) {
+  const Polygon_2d expected{{0, 0}, {1, 0.5}, {-2, 3}};
+  std::istringstream text(" 3\r\n0\t0\r\n\v\f \t\r\n1 \t 0.5\r\n-2\f3\v\r\n");
+  EXPECT_EQ(read_poly(text, "memory"), expected);
+  EXPECT_EQ(read_error("3\r\n0\t0\r\n \t\r\n1\tx\r\n0 1\r\n"), "s.poly:4: expected a number for vertex 1, found 'x'");
+}
+
 TEST(Poly_reader, ErrorsNameTheFileTheLineAndTheExpectation) {
   EXPECT_EQ(read_error(""), "s.poly:1: expected the vertex count, found an empty file");
   EXPECT_EQ(read_error("3\n0 0\n1 0\n"), "s.poly:4: the file declares 3 vertices but ends after 2");
