@@ -548,6 +548,32 @@ TEST(Blender, FitPlacementPutsARotatingShapeOnTheCentroidPath) {
 // Placement::fit_to_linear puts the blend where it fits the linear blend
 // best: no rotation is left between them, and it is the default placement
 // moved rigidly.
+// Seven turned and moved copies of one shape, more than the placement's
+// one pass sums at a time (five): the blend is the shape turned by the
+// weighted mean of the turns, its centroid on the linear blend's, whether
+// the weights come as one row or repeated for every triangle.
+TEST(Blender, FitPlacementOfManyTurnedCopiesTurnsByTheMeanTurn) {
+  const Polygon_2d shape = star(64);
+  const double tolerance = 1e-9 * diameter(shape);
+  const double turns[] = {-0.6, -0.35, 0.0, 0.2, 0.45, 0.7, 1.0};
+  std::vector<Polygon_2d> copies;
+  for (std::size_t s = 0; s < 7; ++s) copies.push_back(transformed(shape, turns[s], 1.0, {1.5 * s, -0.75 * s * s}));
+  const Numeric_hierarchy h = alternating_hierarchy(copies);
+  Blender blender(h);
+  for (const std::vector<double>& w :
+       {std::vector<double>{1, 1, 1, 1, 1, 1, 1}, std::vector<double>{0.1, 0.05, 0.3, 0.05, 0.1, 0.15, 0.25},
+        std::vector<double>{0, 0, 0, 0, 0, 0.5, 0.5}}) {
+    double sum = 0, turn = 0;
+    for (std::size_t s = 0; s < w.size(); ++s) sum += w[s], turn += w[s] * turns[s];
+    const Polygon_2d turned = transformed(shape, turn / sum, 1.0, {});
+    const Point_2d mean = centroid(linear_blend(h, w)), c = centroid(turned);
+    Polygon_2d expected;
+    for (const Point_2d& p : turned) expected.push_back({p.x - c.x + mean.x, p.y - c.y + mean.y});
+    EXPECT_LE(max_distance(blender.blend(w), expected), tolerance) << "weights " << w[0] << ", " << w[6];
+    EXPECT_LE(max_distance(blender.blend(Triangle_weights::uniform(h, w)), expected), tolerance);
+  }
+}
+
 TEST(Blender, FitToLinearLeavesNoRotationAgainstTheLinearBlend) {
   const Polygon_2d shape = star(48);
   const Numeric_hierarchy h = alternating_hierarchy({shape, transformed(star(48), 0.9, 1.5, {2, 1})});

@@ -10,7 +10,6 @@
 #include <polyblend/internal/Bbox_grid.h>
 
 #include <cstddef>
-#include <utility>
 #include <vector>
 
 namespace polyblend::internal::repair {
