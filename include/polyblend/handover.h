@@ -104,6 +104,7 @@ Hierarchy_document to_document(const Compatible_hierarchy_2<Traits>& hierarchy) 
   Hierarchy_document doc{hierarchy.topology(), {}};
   for (std::size_t s = 0; s < hierarchy.shape_count(); ++s) {
     doc.points.emplace_back();
+    doc.points.back().reserve(hierarchy.points(s).size());
     for (const auto& p : hierarchy.points(s))
       doc.points.back().push_back({internal::to_exact_coordinate(p.x()), internal::to_exact_coordinate(p.y())});
   }

@@ -1,3 +1,4 @@
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/io/hierarchy_json.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/text_file.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -18,6 +20,9 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 
 namespace polyblend {
 
@@ -32,29 +37,145 @@ bool Hierarchy_document::has_rational_coordinates() const {
 
 namespace {
 
-Json coordinate_json(const Exact_coordinate& c) { return c.rational.empty() ? Json(c.value) : Json(c.rational); }
+// "p/q" of decimal integers, q > 0: the one form of an exact coordinate.
+bool is_rational_text(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto integer = [](const std::string& s, bool allow_sign) {
+    const std::size_t start = allow_sign && !s.empty() && s[0] == '-' ? 1 : 0;
+    return s.size() > start && s.find_first_not_of("0123456789", start) == std::string::npos;
+  };
+  return slash != std::string::npos && integer(text.substr(0, slash), true) && integer(text.substr(slash + 1), false) &&
+         text.find_first_not_of('0', slash + 1) != std::string::npos;
+}
 
-Json event_json(const Hierarchy_event& e) {
+// The writer makes the text itself rather than a JSON value per element:
+// building and dumping nlohmann-json objects was a third of the `hierarchy`
+// command on 20,000-vertex shapes. The layout is what `dump()` gives, one
+// element per line, so that large files stay readable and diffable.
+class Json_text {
+ public:
+  // The text collects in `text`; with `out`, it goes out in pieces, so
+  // that a large file is never held whole.
+  explicit Json_text(std::string& text, std::ostream* out = nullptr) : text_(text), out_(out) {}
+  ~Json_text() { flush(); }
+  Json_text(const Json_text&) = delete;
+  Json_text& operator=(const Json_text&) = delete;
+
+  Json_text& operator<<(const char* text) {
+    text_ += text;
+    return *this;
+  }
+  Json_text& operator<<(const std::string& text) {
+    text_ += text;
+    return *this;
+  }
+  template <class Integer, class = std::enable_if_t<std::is_integral_v<Integer>>>
+  Json_text& operator<<(Integer value) {
+    char digits[24];
+    text_.append(digits, std::to_chars(digits, digits + sizeof digits, value).ptr);
+    return *this;
+  }
+  // The shortest digits that read back as the same double, with ".0" where
+  // they would otherwise read as an integer (and -0.0 as 0).
+  Json_text& number(double value) {
+    char digits[40];
+    char* const end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+    text_.append(digits, end);
+    if (std::find_if(digits, end, [](char c) { return c == '.' || c == 'e'; }) == end) text_ += ".0";
+    return *this;
+  }
+  void end_element() {
+    if (out_ && text_.size() > (1u << 16)) flush();
+  }
+
+ private:
+  void flush() {
+    if (!out_) return;
+    out_->write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    text_.clear();
+  }
+
+  std::string& text_;
+  std::ostream* out_;
+};
+
+// The same rule as the reader's: what the writer refuses, no reader would take back.
+void write_coordinate(Json_text& out, const Exact_coordinate& c, std::size_t shape, std::size_t vertex) {
+  if (!c.rational.empty()) {
+    if (!is_rational_text(c.rational))
+      throw Invalid_input(shape, vertex, "the rational coordinate \"" + c.rational + "\" is not \"p/q\"");
+    out << "\"" << c.rational << "\"";
+    return;
+  }
+  if (!std::isfinite(c.value)) throw Invalid_input(shape, vertex, "a coordinate is not finite");
+  out.number(c.value);
+}
+
+void write_points(Json_text& out, const std::vector<std::array<Exact_coordinate, 2>>& points, std::size_t shape) {
+  out << "[";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out << (i ? ",[" : "[");
+    write_coordinate(out, points[i][0], shape, i);
+    out << ",";
+    write_coordinate(out, points[i][1], shape, i);
+    out << "]";
+  }
+  out << "]";
+}
+
+void write_event(Json_text& out, const Hierarchy_event& e) {
   if (e.kind == Hierarchy_event::Kind::insert)
-    return Json{{"op", "insert"}, {"vertex", e.vertex}, {"after", e.after}, {"before", e.before}};
-  return Json{{"op", "remove"}, {"vertex", e.vertex}, {"level", e.level}};
+    out << "{\"op\":\"insert\",\"vertex\":" << e.vertex << ",\"after\":" << e.after << ",\"before\":" << e.before
+        << "}";
+  else
+    out << "{\"op\":\"remove\",\"vertex\":" << e.vertex << ",\"level\":" << e.level << "}";
 }
 
-Json triangle_json(const Hierarchy_triangle& t) {
-  return Json{{"detail", t.detail},
-              {"base", {t.base[0], t.base[1]}},
-              {"level", t.level},
-              {"parent", t.parent == Hierarchy_triangle::no_parent ? Json(nullptr) : Json(t.parent)}};
+void write_triangle(Json_text& out, const Hierarchy_triangle& t) {
+  out << "{\"detail\":" << t.detail << ",\"base\":[" << t.base[0] << "," << t.base[1] << "],\"level\":" << t.level
+      << ",\"parent\":";
+  if (t.parent == Hierarchy_triangle::no_parent)
+    out << "null}";
+  else
+    out << t.parent << "}";
 }
 
-// One element per line keeps large files readable and diffable. Each is
-// made and written in turn, `item(i)` for i < `count`: a document of all of
-// them would take several times the memory of the text.
-template <class Item>
-void write_array(std::ostream& out, const char* name, std::size_t count, const Item& item, bool last) {
+// `write(i)` writes element i < `count` of the array `name`.
+template <class Write>
+void write_array(Json_text& out, const char* name, std::size_t count, const Write& write, bool last) {
   out << "  \"" << name << "\": [";
-  for (std::size_t i = 0; i < count; ++i) out << (i ? ",\n    " : "\n    ") << item(i).dump();
+  for (std::size_t i = 0; i < count; ++i) {
+    out << (i ? ",\n    " : "\n    ");
+    write(i);
+    out.end_element();
+  }
   out << (count == 0 ? "]" : "\n  ]") << (last ? "\n" : ",\n");
+}
+
+void write_document(Json_text& out, const Hierarchy_document& doc) {
+  const Hierarchy_topology& t = doc.topology;
+  out << "{\n"
+      << "  \"format\": \"polyblend.hierarchy\",\n"
+      << "  \"version\": 1,\n"
+      << "  \"shape_count\": " << doc.points.size() << ",\n"
+      << "  \"input_vertex_count\": " << t.input_vertex_count() << ",\n"
+      << "  \"vertex_count\": " << t.vertex_count() << ",\n"
+      << "  \"level_count\": " << t.level_count() << ",\n";
+  write_array(
+      out, "points", doc.points.size(), [&](std::size_t s) { write_points(out, doc.points[s], s); }, false);
+  write_array(
+      out, "events", t.events().size(), [&](std::size_t i) { write_event(out, t.events()[i]); }, false);
+  write_array(
+      out, "triangles", t.triangles().size(), [&](std::size_t i) { write_triangle(out, t.triangles()[i]); }, false);
+  out << "  \"root\": " << t.root() << "\n}\n";
+}
+
+// Enough for the text of doubles with full digits, so that it is seldom
+// copied as it grows: most of a large file's time went to those copies.
+std::size_t text_size_estimate(const Hierarchy_document& doc) {
+  std::size_t points = 0;
+  for (const auto& shape : doc.points) points += shape.size();
+  return 1024 + 44 * points + 56 * doc.topology.events().size() + 64 * doc.topology.triangles().size();
 }
 
 // ----- reading -----------------------------------------------------------
@@ -107,13 +228,7 @@ class Reader : public internal::Json_reader {
     }
     if (!value.is_string()) fail(path, "expected a number or a rational \"p/q\"");
     const std::string text = value.get<std::string>();
-    const std::size_t slash = text.find('/');
-    auto integer = [](const std::string& s, bool allow_sign) {
-      std::size_t start = allow_sign && !s.empty() && s[0] == '-' ? 1 : 0;
-      return s.size() > start && s.find_first_not_of("0123456789", start) == std::string::npos;
-    };
-    if (slash == std::string::npos || !integer(text.substr(0, slash), true) ||
-        !integer(text.substr(slash + 1), false) || text.find_first_not_of('0', slash + 1) == std::string::npos)
+    if (!is_rational_text(text))
       fail(path, "expected a rational \"p/q\" of decimal integers (q > 0), found \"" + text + "\"");
     return {rational_value(text, path), text};
   }
@@ -329,34 +444,17 @@ class Streamed_arrays {
 }  // namespace
 
 void write_hierarchy_json(std::ostream& out, const Hierarchy_document& doc) {
-  const Hierarchy_topology& t = doc.topology;
-  out << "{\n"
-      << "  \"format\": \"polyblend.hierarchy\",\n"
-      << "  \"version\": 1,\n"
-      << "  \"shape_count\": " << doc.points.size() << ",\n"
-      << "  \"input_vertex_count\": " << t.input_vertex_count() << ",\n"
-      << "  \"vertex_count\": " << t.vertex_count() << ",\n"
-      << "  \"level_count\": " << t.level_count() << ",\n";
-  write_array(
-      out, "points", doc.points.size(),
-      [&](std::size_t s) {
-        Json points = Json::array();
-        for (const auto& xy : doc.points[s])
-          points.push_back(Json::array({coordinate_json(xy[0]), coordinate_json(xy[1])}));
-        return points;
-      },
-      false);
-  write_array(
-      out, "events", t.events().size(), [&](std::size_t i) { return event_json(t.events()[i]); }, false);
-  write_array(
-      out, "triangles", t.triangles().size(), [&](std::size_t i) { return triangle_json(t.triangles()[i]); }, false);
-  out << "  \"root\": " << t.root() << "\n}\n";
+  std::string text;
+  Json_text json(text, &out);
+  write_document(json, doc);
 }
 
 void write_hierarchy_json(const std::string& path, const Hierarchy_document& doc) {
-  std::ostringstream text;
-  write_hierarchy_json(text, doc);
-  write_text_file(path, text.str());
+  std::string text;
+  text.reserve(text_size_estimate(doc));
+  Json_text json(text);
+  write_document(json, doc);
+  write_text_file(path, text);
 }
 
 Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& source) {

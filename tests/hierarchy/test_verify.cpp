@@ -9,6 +9,8 @@
 #include <CGAL/Gmpq.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <sstream>
 
 using namespace polyblend;
@@ -305,4 +307,72 @@ TEST(Json, RationalCoordinatesReadAsTheirTruncatedQuotient) {
     std::istringstream in(replaced(valid_json, "[1, 1]", "[\"" + text + "\", 1]"));
     EXPECT_EQ(read_hierarchy_json(in, "h.json").points[0][2][0].value, CGAL::to_double(CGAL::Gmpq(text))) << text;
   }
+}
+
+namespace {
+Hierarchy_document valid_document() {
+  std::istringstream in(valid_json);
+  return read_hierarchy_json(in, "h.json");
+}
+std::string written(const Hierarchy_document& doc) {
+  std::ostringstream out;
+  write_hierarchy_json(out, doc);
+  return out.str();
+}
+}  // namespace
+
+// Every double, of every magnitude and either sign of zero, reads back as
+// the same bits: the writer's digits are the shortest that do.
+TEST(Json, WrittenNumbersReadBackAsTheSameBits) {
+  CGAL::Random random(7);
+  Hierarchy_document doc = valid_document();
+  std::vector<double> values{0.0,
+                             -0.0,
+                             1.0,
+                             -100.0,
+                             1e-5,
+                             0.1,
+                             1e15,
+                             1e16,
+                             1e20,
+                             123456789012345680000.0,
+                             5e-324,
+                             2.2250738585072014e-308,
+                             std::numeric_limits<double>::max(),
+                             535.0132883687249};
+  while (values.size() < 2000) {
+    const double mantissa = random.get_double(-1.0, 1.0);
+    values.push_back(std::ldexp(mantissa, random.get_int(-1074, 1024)));
+  }
+  for (std::size_t i = 0; i < values.size(); i += 8) {
+    for (std::size_t k = 0; k < 8; ++k) doc.points[0][k / 2][k % 2] = {values[std::min(i + k, values.size() - 1)], ""};
+    std::istringstream in(written(doc));
+    const Hierarchy_document back = read_hierarchy_json(in, "h.json");
+    for (std::size_t k = 0; k < 8; ++k) {
+      const double want = doc.points[0][k / 2][k % 2].value, got = back.points[0][k / 2][k % 2].value;
+      ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << want << " read back as " << got;
+    }
+  }
+}
+
+// What no reader would take back is refused where it is, not written.
+TEST(Json, WriterRefusesCoordinatesNoReaderTakesBack) {
+  const auto refusal = [](Hierarchy_document doc, const Exact_coordinate& c) {
+    doc.points[0][2][1] = c;
+    try {
+      written(doc);
+    } catch (const Invalid_input& e) {
+      EXPECT_EQ(e.shape(), 0u);
+      EXPECT_EQ(e.vertex(), 2u);
+      return e.reason();
+    }
+    return std::string();
+  };
+  const Hierarchy_document doc = valid_document();
+  EXPECT_EQ(refusal(doc, {0.5, ""}), "");
+  EXPECT_EQ(refusal(doc, {0.5, "1/2"}), "");
+  EXPECT_NE(refusal(doc, {std::numeric_limits<double>::infinity(), ""}).find("not finite"), std::string::npos);
+  EXPECT_NE(refusal(doc, {std::nan(""), ""}).find("not finite"), std::string::npos);
+  for (const char* bad : {"1/0", "1", "1/-2", "a/2", "1/2\"", "/2", "1/"})
+    EXPECT_NE(refusal(doc, {0.5, bad}).find("is not \"p/q\""), std::string::npos) << bad;
 }

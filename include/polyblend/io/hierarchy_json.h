@@ -30,6 +30,8 @@ struct Hierarchy_document {
 };
 
 /// Writes the document as hierarchy JSON; the same document gives the same bytes.
+/// A coordinate that is not finite, or a rational that is not "p/q", is
+/// refused with Invalid_input naming its shape and vertex.
 void write_hierarchy_json(std::ostream& out, const Hierarchy_document& document);
 /// Writes the document to the file `path`; throws File_error naming it when it cannot.
 void write_hierarchy_json(const std::string& path, const Hierarchy_document& document);
