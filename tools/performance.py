@@ -9,13 +9,17 @@ import json
 import math
 import os
 import platform
+import statistics
 import subprocess
 import sys
+import tempfile
+import time
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build")
 bench = os.path.join(build, "bench", "polyblend_bench")
 resampling = os.path.join(build, "bench", "dmax_resampling")
+cli = os.path.join(build, "polyblend")
 
 
 def run_benchmarks():
@@ -27,6 +31,47 @@ def run_benchmarks():
 def microseconds(b):
     scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}[b["time_unit"]]
     return b["real_time"] * scale
+
+
+def command_runs(args, runs=7):
+    """The median wall time (s) and the largest peak resident set (MiB) of a command run `runs` times."""
+    walls, peaks = [], []
+    for _ in range(runs):
+        start = time.perf_counter()
+        child = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        _, status, usage = os.wait4(child.pid, 0)
+        walls.append(time.perf_counter() - start)
+        child.returncode = os.waitstatus_to_exitcode(status)
+        if child.returncode != 0:
+            raise RuntimeError(f"{' '.join(args)} exited with {child.returncode}")
+        peaks.append(usage.ru_maxrss / 1024)
+    return statistics.median(walls), max(peaks)
+
+
+def command_line_section(results):
+    """`polyblend hierarchy` as a user runs it, against the construction measured in the same run."""
+    s = "geo-canada-usa-greenland-n20000"
+    shapes = sorted(os.path.join(root, "tests", "data", "sets", s, f)
+                    for f in os.listdir(os.path.join(root, "tests", "data", "sets", s)) if f.endswith(".poly"))
+    plain = microseconds(results[f"BM_construct_plain/{s}"]) / 1e3
+    restricted = microseconds(results[f"BM_construct/{s}"]) / 1e3
+    lines = ["", "## The hierarchy command as a process", "",
+             "`polyblend hierarchy` run as a user runs it (start the process, read and validate the files, "
+             "construct with the size restriction, write the JSON file and sync it), median wall time of 7 runs "
+             "and the largest peak resident set, on the 20,000-vertex set and on the same outlines resampled to "
+             f"100,000 vertices (`polyblend resample -n 100000`). The ratios are to `BM_construct_plain/{s}` "
+             f"({plain:.1f} ms) and `BM_construct/{s}` ({restricted:.1f} ms) of the same run:", "",
+             "| shapes | vertices | wall (s) | peak (MiB) | / plain construction | / construction |",
+             "|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        large = os.path.join(tmp, "n100000")
+        subprocess.run([cli, "resample", "-n", "100000", "-o", large] + shapes, check=True,
+                       stdout=subprocess.DEVNULL)
+        for vertices, inputs in ((20000, shapes), (100000, sorted(os.path.join(large, f) for f in os.listdir(large)))):
+            wall, peak = command_runs([cli, "hierarchy"] + inputs + ["-o", os.path.join(tmp, "h.json")])
+            ratios = (f"{wall * 1e3 / plain:.2f} | {wall * 1e3 / restricted:.2f}" if vertices == 20000 else " | ")
+            lines.append(f"| {len(inputs)} | {vertices} | {wall:.3f} | {peak:.0f} | {ratios} |")
+    return lines
 
 
 def fitted_exponent(points):
@@ -121,6 +166,8 @@ def main():
             lines.append(f"| {s} | {ms['BM_dmax']:.2f} | {ms['BM_construct']:.2f} | "
                          f"{ms['BM_construct_given_dmax']:.2f} | {ms['BM_verify']:.2f} | "
                          f"{ms['BM_verify'] / ms['BM_construct']:.2f} | {ms['BM_cli_hierarchy']:.2f} |")
+
+    lines += command_line_section(results)
 
     reduce = {n.split("/")[0]: {} for n in results if n.startswith("BM_reduce_polygon_")}
     for n, b in results.items():
