@@ -55,6 +55,7 @@ add_library(polyblend_numeric
   src/base/exact_segments.cpp
   src/base/Simplicity_sweep.cpp
   src/base/check_simple.cpp
+  src/base/check_valid.cpp
   src/base/shape_measures.cpp
   src/base/version.cpp
   # correspondence: turning functions, resampling

@@ -6,15 +6,24 @@
 namespace polyblend {
 namespace internal {
 
+void Simplicity_sweep::make_edges(const Point_2d* p, const std::vector<std::size_t>& starts) {
+  edges_.resize(starts.back());
+  for (std::size_t r = 0; r + 1 < starts.size(); ++r)
+    for (std::size_t i = starts[r]; i < starts[r + 1]; ++i) {
+      const std::size_t next = i + 1 == starts[r + 1] ? starts[r] : i + 1;
+      const Point_2d &a = p[i], &b = p[next];
+      edges_[i] = {std::min(a.x, b.x),
+                   std::max(a.x, b.x),
+                   std::min(a.y, b.y),
+                   std::max(a.y, b.y),
+                   static_cast<std::uint32_t>(i),
+                   static_cast<std::uint32_t>(next)};
+    }
+}
+
 // Calls found(i, j), i < j, for meeting edges until it returns true.
 template <class Found>
-void Simplicity_sweep::sweep(const Point_2d* p, std::size_t n, Found&& found) {
-  edges_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point_2d &a = p[i], &b = p[(i + 1) % n];
-    edges_[i] = {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y),
-                 static_cast<std::uint32_t>(i)};
-  }
+void Simplicity_sweep::sweep(const Point_2d* p, Found&& found) {
   std::sort(edges_.begin(), edges_.end(), [](const Edge& a, const Edge& b) {
     return a.x_min < b.x_min || (a.x_min == b.x_min && a.index < b.index);
   });
@@ -25,8 +34,10 @@ void Simplicity_sweep::sweep(const Point_2d* p, std::size_t n, Found&& found) {
                   active_.end());
     for (const Edge& a : active_) {
       if (a.y_max < e.y_min || e.y_max < a.y_min) continue;
-      const std::size_t i = std::min(a.index, e.index), j = std::max(a.index, e.index);
-      if (polygon_edges_meet(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n], i + 1 == j, (j + 1) % n == i) && found(i, j))
+      const Edge &first = a.index < e.index ? a : e, &second = a.index < e.index ? e : a;
+      if (polygon_edges_meet(p[first.index], p[first.next], p[second.index], p[second.next], first.next == second.index,
+                             second.next == first.index) &&
+          found(first.index, second.index))
         return;
     }
     active_.push_back(e);
@@ -34,14 +45,21 @@ void Simplicity_sweep::sweep(const Point_2d* p, std::size_t n, Found&& found) {
 }
 
 bool Simplicity_sweep::is_simple(const Point_2d* p, std::size_t n) {
+  make_edges(p, {0, n});
   bool simple = true;
-  sweep(p, n, [&](std::size_t, std::size_t) { return !(simple = false); });
+  sweep(p, [&](std::size_t, std::size_t) { return !(simple = false); });
   return simple;
 }
 
 std::pair<std::size_t, std::size_t> Simplicity_sweep::smallest_meeting_pair(const Point_2d* p, std::size_t n) {
+  return smallest_meeting_pair(p, {0, n});
+}
+
+std::pair<std::size_t, std::size_t> Simplicity_sweep::smallest_meeting_pair(const Point_2d* p,
+                                                                            const std::vector<std::size_t>& starts) {
+  make_edges(p, starts);
   std::pair<std::size_t, std::size_t> first{npos, npos};
-  sweep(p, n, [&](std::size_t i, std::size_t j) {
+  sweep(p, [&](std::size_t i, std::size_t j) {
     first = std::min(first, std::make_pair(i, j));
     return false;
   });

@@ -1,5 +1,5 @@
-// polyblend internals: the exact simplicity test of a whole polygon, with
-// buffers kept from one polygon to the next.
+// polyblend internals: the exact simplicity test of a whole polygon or of a
+// set of rings, with buffers kept from one polygon to the next.
 #ifndef POLYBLEND_INTERNAL_SIMPLICITY_SWEEP_H
 #define POLYBLEND_INTERNAL_SIMPLICITY_SWEEP_H
 
@@ -27,14 +27,19 @@ class Simplicity_sweep {
   /// The lexicographically smallest pair (i, j), i < j, of meeting edges, or
   /// {npos, npos} when the polygon is simple.
   std::pair<std::size_t, std::size_t> smallest_meeting_pair(const Point_2d* p, std::size_t n);
+  /// The same for rings: ring r is p[starts[r]] .. p[starts[r + 1] - 1],
+  /// at least 3 points, and edge i of the whole runs from p[i] to the next
+  /// point of its ring. Only consecutive edges of one ring may share a point.
+  std::pair<std::size_t, std::size_t> smallest_meeting_pair(const Point_2d* p, const std::vector<std::size_t>& starts);
 
  private:
   struct Edge {
     double x_min, x_max, y_min, y_max;
-    std::uint32_t index;
+    std::uint32_t index, next;  // its start and end point
   };
+  void make_edges(const Point_2d* p, const std::vector<std::size_t>& starts);
   template <class Found>
-  void sweep(const Point_2d* p, std::size_t n, Found&& found);
+  void sweep(const Point_2d* p, Found&& found);
 
   std::vector<Edge> edges_;
   std::vector<Edge> active_;
