@@ -33,6 +33,10 @@ Polygon_2d read_svg_shape(const Shape_file_name& name) {
   return read_svg_file(name.file, options);
 }
 
+File_error unknown_format(const std::string& path, const std::string& extension) {
+  return File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt, .svg or .dat)");
+}
+
 }  // namespace
 
 Polygon_2d read_shape_file(const std::string& path) {
@@ -41,16 +45,55 @@ Polygon_2d read_shape_file(const std::string& path) {
   if (extension == ".svg") return read_svg_shape(name);
   if (extension == ".poly") return read_poly(path);
   if (extension == ".wkt") return read_wkt_polygon(path);
-  if (extension == ".dat") return read_cgal_polygon(path).outer;
-  throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt, .svg or .dat)");
+  if (extension == ".dat") {
+    Cgal_polygon_2d polygon = read_cgal_polygon(path);
+    if (!polygon.holes.empty())
+      throw File_error(path + ": the polygon has " + std::to_string(polygon.holes.size()) +
+                       (polygon.holes.size() == 1 ? " hole" : " holes") +
+                       ", so it is not one outline (shapes with holes and parts are read by read_shape, as polyblend "
+                       "check does)");
+    return std::move(polygon.outer);
+  }
+  throw unknown_format(path, extension);
 }
 
-std::vector<Polygon_2d> read_shape_files(const std::vector<std::string>& paths) {
+Shape_2d read_shape(const std::string& path) {
+  const std::string extension = std::filesystem::path(split_shape_file_name(path).file).extension().string();
+  if (extension == ".wkt") return read_wkt_shape(path);
+  if (extension == ".dat") {
+    Cgal_polygon_2d polygon = read_cgal_polygon(path);
+    Shape_2d shape = Shape_2d::of_polygon(std::move(polygon.outer));
+    for (Polygon_2d& hole : polygon.holes) {
+      shape.rings.push_back(std::move(hole));
+      shape.part_of.push_back(0);
+    }
+    return shape;
+  }
+  return Shape_2d::of_polygon(read_shape_file(path));
+}
+
+namespace {
+
+// Refused before a file is read.
+void require_shape_count(const std::vector<std::string>& paths) {
   if (paths.size() > max_shapes)
     throw File_error(std::to_string(paths.size()) + " shape files, more than the " + std::to_string(max_shapes) +
                      " that polyblend blends");
+}
+
+}  // namespace
+
+std::vector<Polygon_2d> read_shape_files(const std::vector<std::string>& paths) {
+  require_shape_count(paths);
   std::vector<Polygon_2d> shapes;
   for (const std::string& path : paths) shapes.push_back(read_shape_file(path));
+  return shapes;
+}
+
+std::vector<Shape_2d> read_shapes(const std::vector<std::string>& paths) {
+  require_shape_count(paths);
+  std::vector<Shape_2d> shapes;
+  for (const std::string& path : paths) shapes.push_back(read_shape(path));
   return shapes;
 }
 

@@ -102,23 +102,30 @@ bool is_wkt_geometry_type(const std::string& name) {
   return std::find(types.begin(), types.end(), name) != types.end();
 }
 
-void read_polygon_keyword(Wkt_lexer& lexer) {
+// Reads the geometry type: POLYGON, or with `multi` also MULTIPOLYGON.
+// Returns whether it is MULTIPOLYGON.
+bool read_polygon_keyword(Wkt_lexer& lexer, bool multi) {
   const Token token = lexer.next();
   const std::string name = upper_case(token.text);
-  if (token.kind == Token::word && name == "POLYGON") return;
+  if (token.kind == Token::word && name == "POLYGON") return false;
+  if (token.kind == Token::word && name == "MULTIPOLYGON" && multi) return true;
+  if (token.kind == Token::word && name == "MULTIPOLYGON")
+    lexer.fail(token,
+               "MULTIPOLYGON is a shape of several parts, not one outline (shapes with holes and parts are "
+               "read by read_wkt_shape, as polyblend check does)");
   if (token.kind == Token::word && is_wkt_geometry_type(name))
-    lexer.fail(token, name + " is not supported, only POLYGON");
-  lexer.fail(token, "expected POLYGON, found " + describe(token));
+    lexer.fail(token, name + " is not supported, only POLYGON" + (multi ? " and MULTIPOLYGON" : ""));
+  lexer.fail(token, "expected POLYGON" + std::string(multi ? " or MULTIPOLYGON" : "") + ", found " + describe(token));
 }
 
-void read_polygon_opening(Wkt_lexer& lexer) {
+void read_polygon_opening(Wkt_lexer& lexer, const char* type) {
   const Token token = lexer.next();
   if (token.kind == Token::open) return;
   const std::string word = upper_case(token.text);
-  if (token.kind == Token::word && word == "EMPTY") lexer.fail(token, "POLYGON EMPTY has no outline");
+  if (token.kind == Token::word && word == "EMPTY") lexer.fail(token, type + std::string(" EMPTY has no outline"));
   if (token.kind == Token::word && (word == "Z" || word == "M" || word == "ZM"))
-    lexer.fail(token, "POLYGON " + word + " is not supported, only x y coordinates");
-  lexer.fail(token, "expected '(' after POLYGON, found " + describe(token));
+    lexer.fail(token, type + (" " + word) + " is not supported, only x y coordinates");
+  lexer.fail(token, "expected '(' after " + std::string(type) + ", found " + describe(token));
 }
 
 // The ring as written, closing point included, with the tokens that errors
@@ -164,24 +171,80 @@ Polygon_2d outline_of(const Wkt_lexer& lexer, Ring ring) {
   return std::move(ring.points);
 }
 
+void read_end(Wkt_lexer& lexer, const char* what) {
+  const Token rest = lexer.next();
+  if (rest.kind != Token::end) lexer.fail(rest, "unexpected " + describe(rest) + " after the " + what);
+}
+
+// The rings of one polygon after its '(': an outer ring, then its holes,
+// through the ')' that closes the polygon.
+void read_polygon_rings(Wkt_lexer& lexer, Shape_2d& shape, std::size_t& vertices) {
+  const std::size_t part = shape.rings.size();
+  for (;;) {
+    Ring ring = read_ring(lexer);
+    const Token closing = ring.closing;
+    shape.rings.push_back(outline_of(lexer, std::move(ring)));
+    shape.part_of.push_back(shape.rings.size() - 1 == part ? Shape_2d::outer : part);
+    vertices += shape.rings.back().size();
+    if (vertices > max_file_vertices)
+      lexer.fail(closing, "the shape has more than " + std::to_string(max_file_vertices) +
+                              " vertices in all, the most polyblend reads of a shape");
+    const Token after = lexer.next();
+    if (after.kind == Token::close) return;
+    if (after.kind != Token::comma) lexer.fail(after, "expected ',' or ')' after a ring, found " + describe(after));
+  }
+}
+
 }  // namespace
 
 Polygon_2d read_wkt_polygon(std::istream& in, const std::string& source) {
   Wkt_lexer lexer(internal::read_text(in, source), source);
-  read_polygon_keyword(lexer);
-  read_polygon_opening(lexer);
+  read_polygon_keyword(lexer, false);
+  read_polygon_opening(lexer, "POLYGON");
   Polygon_2d outline = outline_of(lexer, read_ring(lexer));
   const Token after = lexer.next();
-  if (after.kind == Token::comma) lexer.fail(after, "holes are not supported yet (the polygon has a second ring)");
+  if (after.kind == Token::comma)
+    lexer.fail(after,
+               "the polygon has a second ring, a hole, so it is not one outline (shapes with holes and parts "
+               "are read by read_wkt_shape, as polyblend check does)");
   if (after.kind != Token::close) lexer.fail(after, "expected ')' closing the polygon, found " + describe(after));
-  const Token rest = lexer.next();
-  if (rest.kind != Token::end) lexer.fail(rest, "unexpected " + describe(rest) + " after the polygon");
+  read_end(lexer, "polygon");
   return outline;
 }
 
 Polygon_2d read_wkt_polygon(const std::string& path) {
   std::ifstream in = internal::open_for_reading(path);
   return read_wkt_polygon(in, path);
+}
+
+Shape_2d read_wkt_shape(std::istream& in, const std::string& source) {
+  Wkt_lexer lexer(internal::read_text(in, source), source);
+  const bool multi = read_polygon_keyword(lexer, true);
+  const char* type = multi ? "MULTIPOLYGON" : "POLYGON";
+  read_polygon_opening(lexer, type);
+  Shape_2d shape;
+  std::size_t vertices = 0;
+  if (!multi) {
+    read_polygon_rings(lexer, shape, vertices);
+  } else {
+    for (;;) {
+      const Token opening = lexer.next();
+      if (opening.kind != Token::open)
+        lexer.fail(opening, "expected '(' opening a polygon of the MULTIPOLYGON, found " + describe(opening));
+      read_polygon_rings(lexer, shape, vertices);
+      const Token after = lexer.next();
+      if (after.kind == Token::close) break;
+      if (after.kind != Token::comma)
+        lexer.fail(after, "expected ',' or ')' after a polygon of the MULTIPOLYGON, found " + describe(after));
+    }
+  }
+  read_end(lexer, multi ? "multipolygon" : "polygon");
+  return shape;
+}
+
+Shape_2d read_wkt_shape(const std::string& path) {
+  std::ifstream in = internal::open_for_reading(path);
+  return read_wkt_shape(in, path);
 }
 
 }  // namespace polyblend

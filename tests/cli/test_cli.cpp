@@ -346,6 +346,32 @@ TEST_F(Cli, CheckTellsSimpleFromNotSimple) {
   EXPECT_TRUE(contains(r.output, "junk.poly:1:")) << r.output;
 }
 
+TEST_F(Cli, CheckDecidesShapesWithHolesAndParts) {
+  const std::string donut =
+      write("donut.wkt", "POLYGON ((0 0, 9 0, 9 9, 0 9, 0 0), (2 2, 4 2, 4 4, 2 4, 2 2), (5 5, 7 5, 6 7, 5 5))");
+  const std::string islands = write("islands.wkt", "MULTIPOLYGON (((0 0, 3 0, 0 3, 0 0)), ((5 0, 8 0, 5 3, 5 0)))");
+  Outcome r = run("check " + donut + " " + islands);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, donut + ": valid (1 part, 2 holes)")) << r.output;
+  EXPECT_TRUE(contains(r.output, islands + ": valid (2 parts, 0 holes)")) << r.output;
+  const std::string touching = write("touching.wkt", "POLYGON ((0 0, 9 0, 9 9, 0 9, 0 0), (2 2, 9 4, 2 4, 2 2))");
+  r = run("check " + donut + " " + touching);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, touching + ": not valid: ring 0 (outer) and ring 1 (a hole of ring 0) meet"))
+      << r.output;
+  const std::string dat = write("donut.dat", "4 0 0 9 0 9 9 0 9\n1\n3 2 2 4 2 2 4\n");
+  r = run("check " + dat);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, dat + ": valid (1 part, 1 hole)")) << r.output;
+  // The commands that take one outline per file say why they refuse one with holes.
+  r = run("hierarchy " + dat + " " + dat + " -o " + path("h.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, dat + ": the polygon has 1 hole, so it is not one outline")) << r.output;
+  r = run("hierarchy " + donut + " " + donut + " -o " + path("h.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "a hole, so it is not one outline")) << r.output;
+}
+
 TEST_F(Cli, ShapesAreReadByExtension) {
   const std::string wkt = write("square.wkt", "POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0))");
   const std::string svg = write("square.svg", "<svg><path d=\"M0 0 H2 V2 H0 Z\"/></svg>");

@@ -2,6 +2,7 @@
 // the vertices it produces, and errors that name the position and the reason.
 #include "test_geometry.h"
 
+#include <polyblend/base/limits.h>
 #include <polyblend/base/numbers.h>
 #include <polyblend/io/svg_path.h>
 #include <polyblend/io/wkt.h>
@@ -171,14 +172,16 @@ TEST(Wkt_reader, RefusesNonFiniteNumbers) {
             "s.wkt:1:16: the number '1e999' is out of the range of doubles");
 }
 
-TEST(Wkt_reader, RefusesHoles) {
+TEST(Wkt_reader, RefusesHolesAsOneOutline) {
   EXPECT_EQ(wkt_error("POLYGON ((0 0, 9 0, 0 9, 0 0), (1 1, 2 1, 1 2, 1 1))"),
-            "s.wkt:1:30: holes are not supported yet (the polygon has a second ring)");
+            "s.wkt:1:30: the polygon has a second ring, a hole, so it is not one outline (shapes with holes and parts "
+            "are read by read_wkt_shape, as polyblend check does)");
 }
 
 TEST(Wkt_reader, RefusesOtherGeometryTypesByName) {
   EXPECT_EQ(wkt_error("MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0)))"),
-            "s.wkt:1:1: MULTIPOLYGON is not supported, only POLYGON");
+            "s.wkt:1:1: MULTIPOLYGON is a shape of several parts, not one outline (shapes with holes and parts are "
+            "read by read_wkt_shape, as polyblend check does)");
   EXPECT_EQ(wkt_error("  linestring (0 0, 1 1)"), "s.wkt:1:3: LINESTRING is not supported, only POLYGON");
   EXPECT_EQ(wkt_error("SRID=4326;POLYGON ((0 0, 1 0, 0 1, 0 0))"),
             "s.wkt:1:1: expected POLYGON, found 'SRID=4326;POLYGON'");
@@ -486,4 +489,66 @@ TEST(Svg_path_errors, NoArea) {
 TEST(Svg_path_errors, BadTolerance) {
   EXPECT_THROW(svg("M0 0 H1 V1 Z", svg_coordinates(-1)), Invalid_input);
   EXPECT_THROW(svg("M0 0 H1 V1 Z", svg_coordinates(std::numeric_limits<double>::quiet_NaN())), Invalid_input);
+}
+
+namespace {
+Shape_2d wkt_shape(const std::string& text) {
+  std::istringstream in(text);
+  return read_wkt_shape(in, "s.wkt");
+}
+std::string wkt_shape_error(const std::string& text) {
+  try {
+    wkt_shape(text);
+  } catch (const File_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(Wkt_shape_reader, ReadsAPolygonWithHoles) {
+  const Shape_2d s = wkt_shape("POLYGON ((0 0, 9 0, 9 9, 0 9, 0 0), (1 1, 2 1, 1 2, 1 1),\n (5 5, 6 5, 5 6, 5 5))");
+  ASSERT_EQ(s.rings.size(), 3u);
+  EXPECT_EQ(s.part_of, (std::vector<std::size_t>{Shape_2d::outer, 0, 0}));
+  EXPECT_EQ(s.rings[0].size(), 4u);
+  EXPECT_EQ(s.rings[2][1], (Point_2d{6, 5}));
+  EXPECT_EQ(s.part_count(), 1u);
+  EXPECT_EQ(s.hole_count(), 2u);
+}
+
+TEST(Wkt_shape_reader, ReadsAMultipolygonPartByPart) {
+  const Shape_2d s =
+      wkt_shape("multipolygon (((0 0, 9 0, 9 9, 0 0), (6 1, 8 1, 8 3, 6 1)), ((20 0, 21 0, 20 1, 20 0)))");
+  EXPECT_EQ(s.part_of, (std::vector<std::size_t>{Shape_2d::outer, 0, Shape_2d::outer}));
+  EXPECT_EQ(s.rings[2].front(), (Point_2d{20, 0}));
+  EXPECT_EQ(wkt_shape("POLYGON ((0 0, 1 0, 0 1, 0 0))").part_of, (std::vector<std::size_t>{Shape_2d::outer}));
+}
+
+TEST(Wkt_shape_reader, RefusesMalformedRingsAndPolygons) {
+  EXPECT_EQ(wkt_shape_error("POLYGON ((0 0, 9 0, 0 9, 0 0), (1 1, 2 1, 1 2))"),
+            "s.wkt:1:43: the ring is not closed: its last point (1 2) differs from its first (1 1)");
+  EXPECT_EQ(wkt_shape_error("POLYGON ((0 0, 9 0, 0 9, 0 0), (1 1, 1 1))"),
+            "s.wkt:1:41: a ring needs at least 4 points (3 vertices and the closing point), this one has 2");
+  EXPECT_EQ(wkt_shape_error("POLYGON ((0 0, 9 0, 0 9, 0 0) (1 1, 2 1, 1 2, 1 1))"),
+            "s.wkt:1:31: expected ',' or ')' after a ring, found '('");
+  EXPECT_EQ(wkt_shape_error("MULTIPOLYGON ((0 0, 1 0, 0 1, 0 0))"),
+            "s.wkt:1:16: expected '(' opening a ring, found '0'");
+  EXPECT_EQ(wkt_shape_error("MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0)) ((2 0, 3 0, 2 1, 2 0)))"),
+            "s.wkt:1:38: expected ',' or ')' after a polygon of the MULTIPOLYGON, found '('");
+  EXPECT_EQ(wkt_shape_error("MULTIPOLYGON EMPTY"), "s.wkt:1:14: MULTIPOLYGON EMPTY has no outline");
+  EXPECT_EQ(wkt_shape_error("MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0))) x"),
+            "s.wkt:1:39: unexpected 'x' after the multipolygon");
+  EXPECT_EQ(wkt_shape_error("LINESTRING (0 0, 1 1)"),
+            "s.wkt:1:1: LINESTRING is not supported, only POLYGON and MULTIPOLYGON");
+}
+
+TEST(Wkt_shape_reader, RefusesMoreVerticesThanTheCapInAll) {
+  std::string part = "((0 0";
+  for (std::size_t i = 1; i <= max_file_vertices / 2; ++i)
+    part += ", " + std::to_string(i) + " " + std::to_string(i % 2);
+  part += ", 0 0))";
+  const std::string message = wkt_shape_error("MULTIPOLYGON (" + part + ", " + part + ")");
+  EXPECT_NE(message.find("the shape has more than " + std::to_string(max_file_vertices) + " vertices in all"),
+            std::string::npos)
+      << message;
 }

@@ -6,6 +6,7 @@
 
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/base/Shape_2d.h>
 
 #include <string>
 #include <vector>
@@ -25,12 +26,20 @@ Shape_file_name split_shape_file_name(const std::string& name);
 
 /// Reads one outline from a .poly, .wkt, .svg or .dat file (read_poly,
 /// read_wkt_polygon, read_svg_file with the outline that the name's
-/// fragment picks, the outer boundary of read_cgal_polygon). Throws
+/// fragment picks, read_cgal_polygon of a polygon without holes). Throws
 /// File_error naming the file, for an unknown extension too.
 Polygon_2d read_shape_file(const std::string& path);
 
+/// Reads a shape with any holes and parts (doc/input_formats.md): a .wkt
+/// POLYGON or MULTIPOLYGON (read_wkt_shape), a .dat polygon with its holes
+/// (read_cgal_polygon), or the one outline of a .poly or .svg file. Whether
+/// it is valid is left to check_valid. Throws File_error naming the file.
+Shape_2d read_shape(const std::string& path);
+
 /// One outline per path (read_shape_file).
 std::vector<Polygon_2d> read_shape_files(const std::vector<std::string>& paths);
+/// One shape per path (read_shape).
+std::vector<Shape_2d> read_shapes(const std::vector<std::string>& paths);
 
 /// Runs f, turning an Invalid_input about shape s into a File_error naming
 /// `paths[s]` (and the vertex), so that the user learns which file to fix.

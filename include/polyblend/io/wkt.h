@@ -5,6 +5,7 @@
 
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/base/Shape_2d.h>
 
 #include <iosfwd>
 #include <string>
@@ -19,14 +20,25 @@ std::string to_wkt(const Polygon_2d& polygon);
 /// (including line breaks) may appear between any two tokens, and coordinates
 /// are decimal numbers in any fixed or exponent form. Throws File_error
 /// "source:line:column: reason" for anything else: other geometry types
-/// (named), `EMPTY`, `Z`/`M` coordinates, a second ring ("holes are not
-/// supported yet"), a ring that is not closed or has fewer than 4 points, a
+/// (named, MULTIPOLYGON too), `EMPTY`, `Z`/`M` coordinates, a second ring
+/// (a hole: read_wkt_shape reads those), a ring that is not closed or has fewer than 4 points, a
 /// token that is not a finite number where one is expected, trailing data.
 /// doc/input_formats.md has the details.
 Polygon_2d read_wkt_polygon(std::istream& in, const std::string& source);
 
 /// Reads a WKT polygon from a file; errors name the file as their source.
 Polygon_2d read_wkt_polygon(const std::string& path);
+
+/// Reads one `POLYGON` with any holes, or one `MULTIPOLYGON`, as a shape:
+/// each polygon's first ring an outer ring, its others its holes, in the
+/// order of the text (closing points dropped). The rules of
+/// read_wkt_polygon apply to every ring; the shape has at most
+/// max_file_vertices vertices in all. Whether the rings make a valid shape
+/// is left to check_valid.
+Shape_2d read_wkt_shape(std::istream& in, const std::string& source);
+
+/// Reads a WKT shape from a file; errors name the file as their source.
+Shape_2d read_wkt_shape(const std::string& path);
 
 }  // namespace polyblend
 
