@@ -198,3 +198,79 @@ TEST(Shape_validity, AgreesWithAllPairsOfCgalPredicatesOnShapesOfSeveralParts) {
   EXPECT_GT(valid, 40) << invalid;
   EXPECT_GT(invalid, 40) << valid;
 }
+
+namespace {
+
+// The removal test of doc/hierarchy.md across rings: no vertex of any ring
+// but u, v and w in the closed triangle (u, v, w), or v strictly between u
+// and w on one line. Decided with CGAL's predicates.
+bool removal_test_passes(const Shape_2d& s, std::size_t ring, std::size_t v, bool own_ring_only = false) {
+  const Polygon_2d& r = s.rings[ring];
+  const std::size_t n = r.size(), iu = (v + n - 1) % n, iw = (v + 1) % n;
+  const Epick::Point_2 u(r[iu].x, r[iu].y), p(r[v].x, r[v].y), w(r[iw].x, r[iw].y);
+  if (CGAL::collinear(u, p, w)) return CGAL::collinear_are_strictly_ordered_along_line(u, p, w);
+  const Epick::Triangle_2 triangle(u, p, w);
+  for (std::size_t j = 0; j < s.rings.size(); ++j)
+    for (std::size_t i = 0; i < s.rings[j].size(); ++i) {
+      if ((j == ring && (i == iu || i == v || i == iw)) || (own_ring_only && j != ring)) continue;
+      if (!triangle.has_on_unbounded_side(Epick::Point_2(s.rings[j][i].x, s.rings[j][i].y))) return false;
+    }
+  return true;
+}
+
+CGAL::Orientation orientation_of(const Polygon_2d& ring) {
+  const auto k = to_kernel<Epick>(ring);
+  return CGAL::orientation_2(k.begin(), k.end(), Epick());
+}
+
+// A valid random shape: parts spread apart, each with holes inside it.
+Shape_2d random_valid_shape(CGAL::Random& random, int parts, int holes_per_part) {
+  for (;;) {
+    Shape_2d s;
+    for (int part = 0; part < parts; ++part) {
+      const std::size_t outer_ring = s.rings.size();
+      const Point_2d centre{250.0 * part, random.get_double(-20, 20)};
+      s.rings.push_back(random_ring(12 + random.get_int(0, 20), random, 1.0, centre));
+      s.part_of.push_back(outer);
+      for (int h = 0; h < holes_per_part; ++h) {
+        s.rings.push_back(random_ring(4 + random.get_int(0, 6), random, random.get_double(0.05, 0.25),
+                                      {centre.x + random.get_double(-40, 40), centre.y + random.get_double(-40, 40)}));
+        s.part_of.push_back(outer_ring);
+      }
+    }
+    if (check_valid(s)) return s;
+  }
+}
+
+}  // namespace
+
+// The removal test decides exactly whether taking one vertex out of one
+// ring leaves a valid shape of the same nesting and orientations: against
+// check_valid and orientations on shapes of several parts, and against
+// CGAL's validation of polygons with holes on shapes of one part.
+TEST(Shape_validity, RemovalTestAcrossRingsIsExactlyWhatKeepsTheShapeValid) {
+  CGAL::Random random(37);
+  int passed = 0, failed = 0, blocked_by_other_rings = 0;
+  for (int round = 0; round < 60; ++round) {
+    const Shape_2d s = random_valid_shape(random, 1 + round % 2, 1 + round % 3);
+    for (std::size_t ring = 0; ring < s.rings.size(); ++ring) {
+      if (s.rings[ring].size() < 4) continue;
+      for (std::size_t v = 0; v < s.rings[ring].size(); ++v) {
+        Shape_2d after = s;
+        after.rings[ring].erase(after.rings[ring].begin() + static_cast<std::ptrdiff_t>(v));
+        const bool kept = check_valid(after) && orientation_of(after.rings[ring]) == orientation_of(s.rings[ring]);
+        const bool test = removal_test_passes(s, ring, v);
+        ASSERT_EQ(test, kept) << "round " << round << ", ring " << ring << ", vertex " << v << ": "
+                              << check_valid(after).reason;
+        if (s.part_count() == 1)
+          ASSERT_EQ(test, cgal_valid(after) && orientation_of(after.rings[ring]) == orientation_of(s.rings[ring]))
+              << "round " << round << ", ring " << ring << ", vertex " << v;
+        (test ? passed : failed) += 1;
+        blocked_by_other_rings += !test && removal_test_passes(s, ring, v, true);
+      }
+    }
+  }
+  EXPECT_GT(passed, 500);
+  EXPECT_GT(failed, 200);
+  EXPECT_GT(blocked_by_other_rings, 30) << "removals that only another ring's vertex blocks";
+}
