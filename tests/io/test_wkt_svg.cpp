@@ -552,3 +552,24 @@ TEST(Wkt_shape_reader, RefusesMoreVerticesThanTheCapInAll) {
             std::string::npos)
       << message;
 }
+
+TEST(Wkt_shape_reader, ReadsBackWhatToWktWrites) {
+  for (const char* text :
+       {"POLYGON ((0 0, 9 0, 9 9, 0 0), (6 1, 8 1, 8 3, 6 1))",
+        "MULTIPOLYGON (((0 0, 9 0, 9 9, 0 0), (6 1, 8 1, 8 3, 6 1)), ((20 0, 21 0, 20 1, 20 0), (20.1 0.1, 20.3 "
+        "0.1, 20.1 0.3, 20.1 0.1)), ((30 0, 31 0, 30 1, 30 0)))",
+        "POLYGON ((0.1 0.2, 0.3333333333333333 0.5, -7 1e+10, 0.1 0.2))"}) {
+    const Shape_2d s = wkt_shape(text);
+    EXPECT_EQ(to_wkt(s), text);
+    const Shape_2d back = wkt_shape(to_wkt(s));
+    EXPECT_EQ(back.rings, s.rings);
+    EXPECT_EQ(back.part_of, s.part_of);
+  }
+  // Rings out of WKT's order come back part by part.
+  const Shape_2d mixed{{{{0, 0}, {1, 0}, {0, 1}}, {{5, 0}, {6, 0}, {5, 1}}, {{0.1, 0.1}, {0.2, 0.1}, {0.1, 0.2}}},
+                       {Shape_2d::outer, Shape_2d::outer, 0}};
+  EXPECT_EQ(to_wkt(mixed),
+            "MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0), (0.1 0.1, 0.2 0.1, 0.1 0.2, 0.1 0.1)), ((5 0, 6 0, 5 1, 5 0)))");
+  EXPECT_THROW(to_wkt(Shape_2d{}), Invalid_input);
+  EXPECT_THROW(to_wkt(Shape_2d{{{{0, 0}, {1, 0}, {0, 1}}}, {0}}), Invalid_input);
+}

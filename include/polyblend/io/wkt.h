@@ -15,6 +15,14 @@ namespace polyblend {
 /// "POLYGON ((x0 y0, x1 y1, ..., x0 y0))" with round-trip exact coordinates.
 std::string to_wkt(const Polygon_2d& polygon);
 
+/// A shape as WKT: `POLYGON ((outer), (hole), ...)` for one part,
+/// `MULTIPOLYGON (((outer), (hole), ...), ...)` for several, with round-trip
+/// exact coordinates. The rings go part by part, each part's outer ring
+/// followed by its holes, which is the order read_wkt_shape gives them: a
+/// shape read from WKT is written back ring for ring. Throws Invalid_input
+/// for a shape without rings or whose part_of does not name outer rings.
+std::string to_wkt(const Shape_2d& shape);
+
 /// Reads one `POLYGON ((x y, x y, ..., x y))` from WKT text and returns its
 /// ring without the closing point. The keyword may be in any case, whitespace
 /// (including line breaks) may appear between any two tokens, and coordinates
