@@ -42,7 +42,7 @@ void add_check(CLI::App& app, int& exit_code) {
       "2 unreadable)");
   sub->add_option("shapes", *inputs,
                   "Polygons (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline); .wkt POLYGON "
-                  "with holes and MULTIPOLYGON, .dat with holes")
+                  "with holes and MULTIPOLYGON, .poly of rings, .dat with holes")
       ->required()
       ->check(existing_shape_file);
   sub->callback([inputs, &exit_code] {

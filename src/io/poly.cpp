@@ -4,6 +4,7 @@
 #include "io/quoted.h"
 #include "io/read_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -61,35 +62,103 @@ class Token_reader {
   std::size_t line_ = 0;
 };
 
-// One coordinate of vertex i; the refusals say which rule the token breaks.
-double parse_coordinate(const Token_reader& reader, const std::string& token, std::size_t i) {
+// One coordinate of vertex i (of the ring that `ring` names, "ring 2, ", or
+// of the polygon, ""); the refusals say which rule the token breaks.
+double parse_coordinate(const Token_reader& reader, const std::string& token, const std::string& ring, std::size_t i) {
   const char* end = token.data() + token.size();
   double value = 0;
   const auto [ptr, ec] = internal::read_double(token.data(), end, value);
+  const auto vertex = [&] { return ring + "vertex " + std::to_string(i); };
   if (ec == std::errc::result_out_of_range)
-    reader.fail("vertex " + std::to_string(i) + ": the number " + internal::quoted(token) +
-                " is out of the range of doubles");
+    reader.fail(vertex() + ": the number " + internal::quoted(token) + " is out of the range of doubles");
   if (ec != std::errc() || ptr != end)
-    reader.fail("expected a number for vertex " + std::to_string(i) + ", found " + internal::quoted(token));
-  if (!std::isfinite(value))
-    reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate " + internal::quoted(token));
+    reader.fail("expected a number for " + vertex() + ", found " + internal::quoted(token));
+  if (!std::isfinite(value)) reader.fail(vertex() + " has a non-finite coordinate " + internal::quoted(token));
   return value;
 }
 
-std::size_t parse_count(Token_reader& reader) {
+// A non-negative integer token; `what` names it in refusals.
+std::size_t parse_integer(const Token_reader& reader, const std::string& token, const std::string& what) {
+  if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos)
+    reader.fail("expected " + what + " (a non-negative integer), found " + internal::quoted(token));
+  std::size_t value = 0;
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || ptr != token.data() + token.size())
+    reader.fail(what + " " + internal::quoted(token) + " is too large");
+  return value;
+}
+
+// A vertex count; with the `earlier` vertices of the shape's rings before
+// it, at most max_file_vertices in all, refused before anything is
+// allocated for the vertices.
+std::size_t parse_count(Token_reader& reader, const std::string& token, std::size_t earlier = 0) {
+  const std::size_t count = parse_integer(reader, token, "the vertex count");
+  if (count > max_file_vertices - earlier)
+    reader.fail("the file declares " + (earlier ? std::to_string(earlier) + " + " : std::string()) + token +
+                " vertices, more than the " + std::to_string(max_file_vertices) + " that polyblend reads of a shape");
+  return count;
+}
+
+std::string first_token(Token_reader& reader) {
   std::string token;
   if (!reader.next(token)) reader.fail(reader.line() + 1, "expected the vertex count, found an empty file");
-  if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos)
-    reader.fail("expected the vertex count (a non-negative integer), found " + internal::quoted(token));
-  unsigned long long count = 0;
-  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), count);
-  if (ec != std::errc() || ptr != token.data() + token.size())
-    reader.fail("vertex count " + internal::quoted(token) + " is too large");
-  // Refused here, before anything is allocated for the vertices.
-  if (count > max_file_vertices)
-    reader.fail("the file declares " + token + " vertices, more than the " + std::to_string(max_file_vertices) +
-                " that polyblend reads of a shape");
-  return static_cast<std::size_t>(count);
+  return token;
+}
+
+// `count` vertices into `polygon`, of the ring that `ring` names ("ring 2, ")
+// or of the polygon ("").
+void read_vertices(Token_reader& reader, std::size_t count, const std::string& ring, Polygon_2d& polygon) {
+  polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // a short file with a large count allocates little
+  const std::string owner = ring.empty() ? "the file" : ring.substr(0, ring.size() - 2);
+  std::string token;
+  for (std::size_t i = 0; i < count; ++i) {
+    double xy[2];
+    for (double& c : xy) {
+      if (!reader.next(token))
+        reader.fail(reader.line() + 1,
+                    owner + " declares " + std::to_string(count) + " vertices but ends after " + std::to_string(i));
+      c = parse_coordinate(reader, token, ring, i);
+    }
+    polygon.push_back({xy[0], xy[1]});
+  }
+}
+
+void read_end(Token_reader& reader, const std::string& after) {
+  std::string token;
+  if (reader.next(token)) reader.fail("unexpected data " + internal::quoted(token) + " after " + after);
+}
+
+// After "rings": the ring count, then per ring its vertex count, "outer" or
+// "hole K", and its vertices.
+Shape_2d read_rings(Token_reader& reader) {
+  std::string token;
+  if (!reader.next(token)) reader.fail(reader.line() + 1, "expected the ring count after 'rings', found the end");
+  const std::size_t rings = parse_integer(reader, token, "the ring count");
+  if (rings == 0 || rings > max_file_vertices / 3)
+    reader.fail("the ring count must be from 1 to " + std::to_string(max_file_vertices / 3) + ", found " + token);
+  Shape_2d shape;
+  std::size_t vertices = 0;
+  for (std::size_t j = 0; j < rings; ++j) {
+    const std::string ring = "ring " + std::to_string(j);
+    if (!reader.next(token))
+      reader.fail(reader.line() + 1,
+                  "the file declares " + std::to_string(rings) + " rings but ends after " + std::to_string(j));
+    const std::size_t count = parse_count(reader, token, vertices);
+    if (!reader.next(token) || (token != "outer" && token != "hole"))
+      reader.fail(ring + ": expected 'outer' or 'hole K' after its vertex count" +
+                  (token.empty() ? std::string() : ", found " + internal::quoted(token)));
+    std::size_t part = Shape_2d::outer;
+    if (token == "hole") {
+      if (!reader.next(token)) reader.fail(reader.line() + 1, ring + ": expected the index of its outer ring");
+      part = parse_integer(reader, token, ring + "'s outer ring");
+    }
+    shape.rings.emplace_back();
+    shape.part_of.push_back(part);
+    read_vertices(reader, count, ring + ", ", shape.rings.back());
+    vertices += count;
+  }
+  read_end(reader, "the " + std::to_string(rings) + " declared rings");
+  return shape;
 }
 
 }  // namespace
@@ -98,24 +167,33 @@ Polygon_2d read_poly(std::istream& in, const std::string& source) {
   // The whole text within the cap first: a line has no length limit.
   std::istringstream text(internal::read_text(in, source));
   Token_reader reader(text, source);
-  const std::size_t count = parse_count(reader);
+  const std::string token = first_token(reader);
+  if (token == "rings")
+    reader.fail(
+        "the file holds a shape of several rings, not one outline (shapes with holes and parts are read by "
+        "read_poly_shape, as polyblend check does)");
+  const std::size_t count = parse_count(reader, token);
   Polygon_2d polygon;
-  polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // a short file with a large count allocates little
-  std::string token;
-  for (std::size_t i = 0; i < count; ++i) {
-    double xy[2];
-    for (double& c : xy) {
-      if (!reader.next(token))
-        reader.fail(reader.line() + 1,
-                    "the file declares " + std::to_string(count) + " vertices but ends after " + std::to_string(i));
-      c = parse_coordinate(reader, token, i);
-    }
-    polygon.push_back({xy[0], xy[1]});
-  }
-  if (reader.next(token))
-    reader.fail("unexpected data " + internal::quoted(token) + " after the " + std::to_string(count) +
-                " declared vertices");
+  read_vertices(reader, count, "", polygon);
+  read_end(reader, "the " + std::to_string(count) + " declared vertices");
   return polygon;
+}
+
+Shape_2d read_poly_shape(std::istream& in, const std::string& source) {
+  std::istringstream text(internal::read_text(in, source));
+  Token_reader reader(text, source);
+  const std::string token = first_token(reader);
+  if (token == "rings") return read_rings(reader);
+  const std::size_t count = parse_count(reader, token);
+  Shape_2d shape = Shape_2d::of_polygon({});
+  read_vertices(reader, count, "", shape.rings[0]);
+  read_end(reader, "the " + std::to_string(count) + " declared vertices");
+  return shape;
+}
+
+Shape_2d read_poly_shape(const std::string& path) {
+  std::ifstream in = internal::open_for_reading(path);
+  return read_poly_shape(in, path);
 }
 
 Polygon_2d read_poly(const std::string& path) {
@@ -129,14 +207,37 @@ std::string format_double(double value) {
   return std::string(buffer, ec == std::errc() ? ptr : buffer);
 }
 
+namespace {
+
+void write_vertices(std::ostream& out, const Polygon_2d& polygon) {
+  for (const Point_2d& p : polygon) out << format_double(p.x) << ' ' << format_double(p.y) << '\n';
+}
+
+}  // namespace
+
 void write_poly(std::ostream& out, const Polygon_2d& polygon) {
   out << polygon.size() << '\n';
-  for (const Point_2d& p : polygon) out << format_double(p.x) << ' ' << format_double(p.y) << '\n';
+  write_vertices(out, polygon);
 }
 
 void write_poly(const std::string& path, const Polygon_2d& polygon) {
   std::ostringstream text;
   write_poly(text, polygon);
+  write_text_file(path, text.str());
+}
+
+void write_poly(std::ostream& out, const Shape_2d& shape) {
+  if (shape.rings.size() == 1 && !shape.is_hole(0)) return write_poly(out, shape.rings[0]);
+  out << "rings " << shape.rings.size() << '\n';
+  for (std::size_t j = 0; j < shape.rings.size(); ++j) {
+    out << shape.rings[j].size() << (shape.is_hole(j) ? " hole " + std::to_string(shape.part_of[j]) : " outer") << '\n';
+    write_vertices(out, shape.rings[j]);
+  }
+}
+
+void write_poly(const std::string& path, const Shape_2d& shape) {
+  std::ostringstream text;
+  write_poly(text, shape);
   write_text_file(path, text.str());
 }
 

@@ -33,10 +33,6 @@ Polygon_2d read_svg_shape(const Shape_file_name& name) {
   return read_svg_file(name.file, options);
 }
 
-File_error unknown_format(const std::string& path, const std::string& extension) {
-  return File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt, .svg or .dat)");
-}
-
 }  // namespace
 
 Polygon_2d read_shape_file(const std::string& path) {
@@ -54,12 +50,13 @@ Polygon_2d read_shape_file(const std::string& path) {
                        "check does)");
     return std::move(polygon.outer);
   }
-  throw unknown_format(path, extension);
+  throw File_error(path + ": unknown shape format '" + extension + "' (expected .poly, .wkt, .svg or .dat)");
 }
 
 Shape_2d read_shape(const std::string& path) {
   const std::string extension = std::filesystem::path(split_shape_file_name(path).file).extension().string();
   if (extension == ".wkt") return read_wkt_shape(path);
+  if (extension == ".poly") return read_poly_shape(path);
   if (extension == ".dat") {
     Cgal_polygon_2d polygon = read_cgal_polygon(path);
     Shape_2d shape = Shape_2d::of_polygon(std::move(polygon.outer));

@@ -359,6 +359,10 @@ TEST_F(Cli, CheckDecidesShapesWithHolesAndParts) {
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, touching + ": not valid: ring 0 (outer) and ring 1 (a hole of ring 0) meet"))
       << r.output;
+  const std::string rings = write("donut.poly", "rings 2\n4 outer\n0 0\n9 0\n9 9\n0 9\n3 hole 0\n2 2\n9 2\n2 4\n");
+  r = run("check " + rings);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, rings + ": not valid: ring 0 (outer) and ring 1 (a hole of ring 0) meet")) << r.output;
   const std::string dat = write("donut.dat", "4 0 0 9 0 9 9 0 9\n1\n3 2 2 4 2 2 4\n");
   r = run("check " + dat);
   EXPECT_EQ(r.code, 0) << r.output;

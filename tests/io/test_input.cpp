@@ -83,7 +83,72 @@ TEST(Poly_reader, ErrorsNameTheFileTheLineAndTheExpectation) {
   EXPECT_EQ(read_error("3\n0 0\n1 0\n0 1\n7\n"), "s.poly:5: unexpected data '7' after the 3 declared vertices");
   // The std::string literal keeps the NUL; its length is that of the text.
   EXPECT_EQ(read_error("3\n0 0\x00\x01\n"s), "s.poly:2: binary data (a NUL byte)");
-  EXPECT_EQ(read_error("99999999999999999999\n"), "s.poly:1: vertex count '99999999999999999999' is too large");
+  EXPECT_EQ(read_error("99999999999999999999\n"), "s.poly:1: the vertex count '99999999999999999999' is too large");
+}
+
+namespace {
+Shape_2d poly_shape(const std::string& text) {
+  std::istringstream in(text);
+  return read_poly_shape(in, "s.poly");
+}
+std::string poly_shape_error(const std::string& text) {
+  try {
+    poly_shape(text);
+  } catch (const File_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(Poly_reader, ReadsAndWritesShapesOfRings) {
+  const std::string text = "rings 3\n4 outer\n0 0\n9 0\n9 9\n0 9\n3 hole 0\n2 2\n4 2\n2 4\n3 outer\n20 0\n21 0\n20 1\n";
+  const Shape_2d s = poly_shape(text);
+  EXPECT_EQ(s.part_of, (std::vector<std::size_t>{Shape_2d::outer, 0, Shape_2d::outer}));
+  EXPECT_EQ(s.rings[1], (Polygon_2d{{2, 2}, {4, 2}, {2, 4}}));
+  EXPECT_TRUE(check_valid(s)) << check_valid(s).reason;
+  std::ostringstream out;
+  write_poly(out, s);
+  EXPECT_EQ(out.str(), text);
+  // One outer ring is a plain polygon both ways.
+  const Shape_2d one = poly_shape("3\n0 0\n1 0\n0 1\n");
+  EXPECT_EQ(one.part_of, (std::vector<std::size_t>{Shape_2d::outer}));
+  std::ostringstream plain;
+  write_poly(plain, one);
+  EXPECT_EQ(plain.str(), "3\n0 0\n1 0\n0 1\n");
+  std::istringstream rings(text);
+  try {
+    read_poly(rings, "s.poly");
+    ADD_FAILURE() << "a shape of rings read as one outline";
+  } catch (const File_error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.poly:1: the file holds a shape of several rings, not one outline"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Poly_reader, RingErrorsNameTheRingTheLineAndTheExpectation) {
+  EXPECT_EQ(poly_shape_error("rings\n"), "s.poly:2: expected the ring count after 'rings', found the end");
+  EXPECT_EQ(poly_shape_error("rings 0\n"), "s.poly:1: the ring count must be from 1 to 33333, found 0");
+  EXPECT_EQ(poly_shape_error("rings 2\n3 outer\n0 0\n1 0\n0 1\n"),
+            "s.poly:6: the file declares 2 rings but ends after 1");
+  EXPECT_EQ(poly_shape_error("rings 1\n3\n0 0\n1 0\n0 1\n"),
+            "s.poly:3: ring 0: expected 'outer' or 'hole K' after its vertex count, found '0'");
+  EXPECT_EQ(poly_shape_error("rings 1\n3 hole x\n"),
+            "s.poly:2: expected ring 0's outer ring (a non-negative integer), found 'x'");
+  EXPECT_EQ(poly_shape_error("rings 1\n3 outer\n0 0\n1 y\n"),
+            "s.poly:4: expected a number for ring 0, vertex 1, found 'y'");
+  EXPECT_EQ(poly_shape_error("rings 2\n3 outer\n0 0\n1 0\n0 1\n3 hole 0\n0 0\n"),
+            "s.poly:8: ring 1 declares 3 vertices but ends after 1");
+  EXPECT_EQ(poly_shape_error("rings 2\n60000 outer\n"), "s.poly:3: ring 0 declares 60000 vertices but ends after 0");
+  EXPECT_EQ(poly_shape_error("rings 1\n3 outer\n0 0\n1 0\n0 1\n5\n"),
+            "s.poly:6: unexpected data '5' after the 1 declared rings");
+  std::string two = "rings 2\n60000 outer\n";
+  for (int i = 0; i < 60000; ++i) two += "0 0\n";
+  two += "50000 hole 0\n";
+  EXPECT_EQ(
+      poly_shape_error(two),
+      "s.poly:60003: the file declares 60000 + 50000 vertices, more than the 100000 that polyblend reads of a shape");
 }
 
 TEST(Poly_reader, MissingFileIsNamed) {
