@@ -23,6 +23,17 @@ using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 
 inline std::string data_dir() { return POLYBLEND_TEST_DATA_DIR; }
 
+/// What `read()` refuses with a File_error, or "accepted".
+template <class Read>
+std::string file_refusal(Read&& read) {
+  try {
+    read();
+  } catch (const polyblend::File_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 /// The corresponded sets of the corpus, by directory name.
 inline std::vector<std::string> corpus_sets() {
   std::vector<std::string> out;

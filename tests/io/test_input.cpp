@@ -92,12 +92,7 @@ Shape_2d poly_shape(const std::string& text) {
   return read_poly_shape(in, "s.poly");
 }
 std::string poly_shape_error(const std::string& text) {
-  try {
-    poly_shape(text);
-  } catch (const File_error& e) {
-    return e.what();
-  }
-  return "accepted";
+  return file_refusal([&] { poly_shape(text); });
 }
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Polygon input from WKT and from SVG path data: what each reader accepts,
 // the vertices it produces, and errors that name the position and the reason.
 #include "test_geometry.h"
+#include "test_support.h"
 
 #include <polyblend/base/limits.h>
 #include <polyblend/base/numbers.h>
@@ -497,12 +498,7 @@ Shape_2d wkt_shape(const std::string& text) {
   return read_wkt_shape(in, "s.wkt");
 }
 std::string wkt_shape_error(const std::string& text) {
-  try {
-    wkt_shape(text);
-  } catch (const File_error& e) {
-    return e.what();
-  }
-  return "accepted";
+  return file_refusal([&] { wkt_shape(text); });
 }
 }  // namespace
 
