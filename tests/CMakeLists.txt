@@ -49,6 +49,13 @@ if(NOT POLYBLEND_SANITIZE)
 endif()
 polyblend_private_test(test_check_simple base/test_check_simple.cpp)
 polyblend_test(test_shape_validity base/test_shape_validity.cpp)
+# CGAL 5.5's arrangements, under its validation of polygons with holes,
+# downcast a face iterator's base to a type the object does not have
+# (Arrangement_2_iterators.h:458), which -fsanitize=vptr reports. Only this
+# test uses them; every other check of the sanitizers stays on for it.
+if(POLYBLEND_SANITIZE OR POLYBLEND_FUZZ)
+  target_compile_options(test_shape_validity PRIVATE -fno-sanitize=vptr)
+endif()
 polyblend_test(test_wkt_svg io/test_wkt_svg.cpp)
 polyblend_test(test_svg_document io/test_svg_document.cpp)
 polyblend_test(test_cgal_polygon io/test_cgal_polygon.cpp)

@@ -120,7 +120,13 @@ CGAL::Polygon_2<Epeck> oriented(const Polygon_2d& ring, CGAL::Orientation orient
   return p;
 }
 
+// Rings that are not simple have no orientation to give them (CGAL's
+// orientation requires a simple polygon), and make the shape invalid.
 bool cgal_valid(const Shape_2d& s) {
+  for (const Polygon_2d& ring : s.rings) {
+    const auto k = to_kernel<Epick>(ring);
+    if (!CGAL::is_simple_2(k.begin(), k.end(), Epick())) return false;
+  }
   std::vector<CGAL::Polygon_2<Epeck>> holes;
   for (std::size_t j = 1; j < s.rings.size(); ++j) holes.push_back(oriented(s.rings[j], CGAL::CLOCKWISE));
   const CGAL::Polygon_with_holes_2<Epeck> pwh(oriented(s.rings[0], CGAL::COUNTERCLOCKWISE), holes.begin(), holes.end());
