@@ -62,13 +62,13 @@ class Token_reader {
   std::size_t line_ = 0;
 };
 
-// One coordinate of vertex i (of the ring that `ring` names, "ring 2, ", or
-// of the polygon, ""); the refusals say which rule the token breaks.
+// One coordinate of vertex i of the ring that `ring` names ("ring 2"), or
+// of the polygon (""); the refusals say which rule the token breaks.
 double parse_coordinate(const Token_reader& reader, const std::string& token, const std::string& ring, std::size_t i) {
   const char* end = token.data() + token.size();
   double value = 0;
   const auto [ptr, ec] = internal::read_double(token.data(), end, value);
-  const auto vertex = [&] { return ring + "vertex " + std::to_string(i); };
+  const auto vertex = [&] { return (ring.empty() ? "" : ring + ", ") + "vertex " + std::to_string(i); };
   if (ec == std::errc::result_out_of_range)
     reader.fail(vertex() + ": the number " + internal::quoted(token) + " is out of the range of doubles");
   if (ec != std::errc() || ptr != end)
@@ -105,11 +105,11 @@ std::string first_token(Token_reader& reader) {
   return token;
 }
 
-// `count` vertices into `polygon`, of the ring that `ring` names ("ring 2, ")
+// `count` vertices into `polygon`, of the ring that `ring` names ("ring 2")
 // or of the polygon ("").
 void read_vertices(Token_reader& reader, std::size_t count, const std::string& ring, Polygon_2d& polygon) {
   polygon.reserve(std::min<std::size_t>(count, 1 << 16));  // a short file with a large count allocates little
-  const std::string owner = ring.empty() ? "the file" : ring.substr(0, ring.size() - 2);
+  const std::string owner = ring.empty() ? "the file" : ring;
   std::string token;
   for (std::size_t i = 0; i < count; ++i) {
     double xy[2];
@@ -128,6 +128,15 @@ void read_end(Token_reader& reader, const std::string& after) {
   if (reader.next(token)) reader.fail("unexpected data " + internal::quoted(token) + " after " + after);
 }
 
+// A plain polygon, after its count `token`: its vertices, then nothing.
+Polygon_2d read_plain(Token_reader& reader, const std::string& token) {
+  const std::size_t count = parse_count(reader, token);
+  Polygon_2d polygon;
+  read_vertices(reader, count, "", polygon);
+  read_end(reader, "the " + std::to_string(count) + " declared vertices");
+  return polygon;
+}
+
 // After "rings": the ring count, then per ring its vertex count, "outer" or
 // "hole K", and its vertices.
 Shape_2d read_rings(Token_reader& reader) {
@@ -144,9 +153,9 @@ Shape_2d read_rings(Token_reader& reader) {
       reader.fail(reader.line() + 1,
                   "the file declares " + std::to_string(rings) + " rings but ends after " + std::to_string(j));
     const std::size_t count = parse_count(reader, token, vertices);
-    if (!reader.next(token) || (token != "outer" && token != "hole"))
-      reader.fail(ring + ": expected 'outer' or 'hole K' after its vertex count" +
-                  (token.empty() ? std::string() : ", found " + internal::quoted(token)));
+    const std::string expected = ring + ": expected 'outer' or 'hole K' after its vertex count";
+    if (!reader.next(token)) reader.fail(reader.line() + 1, expected + ", found the end");
+    if (token != "outer" && token != "hole") reader.fail(expected + ", found " + internal::quoted(token));
     std::size_t part = Shape_2d::outer;
     if (token == "hole") {
       if (!reader.next(token)) reader.fail(reader.line() + 1, ring + ": expected the index of its outer ring");
@@ -154,7 +163,7 @@ Shape_2d read_rings(Token_reader& reader) {
     }
     shape.rings.emplace_back();
     shape.part_of.push_back(part);
-    read_vertices(reader, count, ring + ", ", shape.rings.back());
+    read_vertices(reader, count, ring, shape.rings.back());
     vertices += count;
   }
   read_end(reader, "the " + std::to_string(rings) + " declared rings");
@@ -172,23 +181,15 @@ Polygon_2d read_poly(std::istream& in, const std::string& source) {
     reader.fail(
         "the file holds a shape of several rings, not one outline (shapes with holes and parts are read by "
         "read_poly_shape, as polyblend check does)");
-  const std::size_t count = parse_count(reader, token);
-  Polygon_2d polygon;
-  read_vertices(reader, count, "", polygon);
-  read_end(reader, "the " + std::to_string(count) + " declared vertices");
-  return polygon;
+  return read_plain(reader, token);
 }
 
 Shape_2d read_poly_shape(std::istream& in, const std::string& source) {
+  // The whole text within the cap first, as read_poly.
   std::istringstream text(internal::read_text(in, source));
   Token_reader reader(text, source);
   const std::string token = first_token(reader);
-  if (token == "rings") return read_rings(reader);
-  const std::size_t count = parse_count(reader, token);
-  Shape_2d shape = Shape_2d::of_polygon({});
-  read_vertices(reader, count, "", shape.rings[0]);
-  read_end(reader, "the " + std::to_string(count) + " declared vertices");
-  return shape;
+  return token == "rings" ? read_rings(reader) : Shape_2d::of_polygon(read_plain(reader, token));
 }
 
 Shape_2d read_poly_shape(const std::string& path) {

@@ -129,6 +129,8 @@ TEST(Poly_reader, RingErrorsNameTheRingTheLineAndTheExpectation) {
             "s.poly:6: the file declares 2 rings but ends after 1");
   EXPECT_EQ(poly_shape_error("rings 1\n3\n0 0\n1 0\n0 1\n"),
             "s.poly:3: ring 0: expected 'outer' or 'hole K' after its vertex count, found '0'");
+  EXPECT_EQ(poly_shape_error("rings 1\n3\n"),
+            "s.poly:3: ring 0: expected 'outer' or 'hole K' after its vertex count, found the end");
   EXPECT_EQ(poly_shape_error("rings 1\n3 hole x\n"),
             "s.poly:2: expected ring 0's outer ring (a non-negative integer), found 'x'");
   EXPECT_EQ(poly_shape_error("rings 1\n3 outer\n0 0\n1 y\n"),
