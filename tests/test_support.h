@@ -114,6 +114,15 @@ std::vector<typename K::Point_2> random_polygon(std::size_t n, CGAL::Random& ran
   }
 }
 
+/// A random polygon of n vertices (random_polygon) scaled by `scale` about
+/// the origin and moved to `at`.
+inline polyblend::Polygon_2d random_ring(std::size_t n, CGAL::Random& random, double scale, polyblend::Point_2d at) {
+  polyblend::Polygon_2d ring;
+  for (const auto& p : random_polygon<CGAL::Epick>(n, random))
+    ring.push_back({at.x + scale * p.x(), at.y + scale * p.y()});
+  return ring;
+}
+
 template <class K>
 std::vector<std::vector<typename K::Point_2>> random_set(std::size_t shapes, std::size_t n, CGAL::Random& random,
                                                          int grid = 0) {

@@ -10,6 +10,7 @@
 #ifndef POLYBLEND_HANDOVER_H
 #define POLYBLEND_HANDOVER_H
 
+#include <polyblend/base/Shape_2d.h>
 #include <polyblend/blend/Numeric_hierarchy.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/hierarchy_json.h>
@@ -32,6 +33,15 @@ std::vector<std::vector<typename Traits::Point_2>> kernel_points(const std::vect
     out.emplace_back();
     for (const Point_2d& p : shape) out.back().emplace_back(p.x, p.y);
   }
+  return out;
+}
+
+/// The rings of every shape as points of a kernel, `[shape][ring][vertex]`,
+/// for Compatible_hierarchy_2's constructor of shapes of several rings.
+template <class Traits = Epick_hierarchy_traits>
+std::vector<std::vector<std::vector<typename Traits::Point_2>>> kernel_rings(const std::vector<Shape_2d>& shapes) {
+  std::vector<std::vector<std::vector<typename Traits::Point_2>>> out;
+  for (const Shape_2d& shape : shapes) out.push_back(kernel_points<Traits>(shape.rings));
   return out;
 }
 

@@ -13,6 +13,18 @@ std::size_t Shape_2d::part_count() const {
   return static_cast<std::size_t>(std::count(part_of.begin(), part_of.end(), outer));
 }
 
+Hierarchy_rings rings_of(const Shape_2d& shape) {
+  Hierarchy_rings rings{{}, shape.part_of};
+  for (const Polygon_2d& ring : shape.rings) rings.sizes.push_back(ring.size());
+  return rings;
+}
+
+Polygon_2d joined_points(const Shape_2d& shape) {
+  Polygon_2d out;
+  for (const Polygon_2d& ring : shape.rings) out.insert(out.end(), ring.begin(), ring.end());
+  return out;
+}
+
 namespace {
 
 std::string ring_name(const Shape_2d& shape, std::size_t j) {

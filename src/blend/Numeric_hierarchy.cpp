@@ -45,6 +45,10 @@ void check_points(const Numeric_layout& layout) {
 void check_topology(const Hierarchy_topology& topology) {
   const std::vector<Hierarchy_triangle>& triangles = topology.triangles();
   if (triangles.empty()) refuse_topology("no triangle");
+  if (topology.rings().count() > 1)
+    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
+                        "the hierarchy is of shapes with " + std::to_string(topology.rings().count()) +
+                            " rings, and blending shapes of several rings is not supported yet");
   if (topology.input_vertex_count() < 3 || topology.vertex_count() < topology.input_vertex_count())
     refuse_topology("inconsistent vertex counts");
   const std::size_t root = topology.root();

@@ -152,15 +152,29 @@ void write_array(Json_text& out, const char* name, std::size_t count, const Writ
   out << (count == 0 ? "]" : "\n  ]") << (last ? "\n" : ",\n");
 }
 
+void write_ring(Json_text& out, const Hierarchy_rings& rings, std::size_t j) {
+  out << "{\"kind\":" << (rings.is_hole(j) ? "\"hole\"" : "\"outer\"") << ",\"first\":" << rings.first_vertex(j)
+      << ",\"size\":" << rings.sizes[j];
+  if (rings.is_hole(j)) out << ",\"part\":" << rings.part_of[j];
+  out << "}";
+}
+
+// Version 2 only for shapes of several rings, so that polygons' files stay
+// readable by readers of version 1.
 void write_document(Json_text& out, const Hierarchy_document& doc) {
   const Hierarchy_topology& t = doc.topology;
+  const Hierarchy_rings& rings = t.rings();
+  const bool several_rings = rings.count() > 1;
   out << "{\n"
       << "  \"format\": \"polyblend.hierarchy\",\n"
-      << "  \"version\": 1,\n"
+      << "  \"version\": " << (several_rings ? 2 : 1) << ",\n"
       << "  \"shape_count\": " << doc.points.size() << ",\n"
       << "  \"input_vertex_count\": " << t.input_vertex_count() << ",\n"
       << "  \"vertex_count\": " << t.vertex_count() << ",\n"
       << "  \"level_count\": " << t.level_count() << ",\n";
+  if (several_rings)
+    write_array(
+        out, "rings", rings.count(), [&](std::size_t j) { write_ring(out, rings, j); }, false);
   write_array(
       out, "points", doc.points.size(), [&](std::size_t s) { write_points(out, doc.points[s], s); }, false);
   write_array(
@@ -175,7 +189,8 @@ void write_document(Json_text& out, const Hierarchy_document& doc) {
 std::size_t text_size_estimate(const Hierarchy_document& doc) {
   std::size_t points = 0;
   for (const auto& shape : doc.points) points += shape.size();
-  return 1024 + 44 * points + 56 * doc.topology.events().size() + 64 * doc.topology.triangles().size();
+  return 1024 + 44 * points + 56 * doc.topology.events().size() + 64 * doc.topology.triangles().size() +
+         64 * doc.topology.rings().count();
 }
 
 // ----- reading -----------------------------------------------------------
@@ -457,13 +472,45 @@ void write_hierarchy_json(const std::string& path, const Hierarchy_document& doc
   write_text_file(path, text);
 }
 
+// Version 2's "rings", checked against the input vertex count n.
+Hierarchy_rings read_rings(const Reader& r, const Json& root, std::size_t n) {
+  const Json& list = r.array(r.field(root, "", "rings"), "rings");
+  if (list.empty()) r.fail("rings", "expected at least one ring");
+  Hierarchy_rings rings;
+  std::size_t first = 0;
+  for (std::size_t j = 0; j < list.size(); ++j) {
+    const std::string path = Reader::at("rings", j);
+    const Json& ring = list[j];
+    const Json& kind = r.field(ring, path, "kind");
+    if (kind != "outer" && kind != "hole") r.fail(path + ".kind", "expected \"outer\" or \"hole\"");
+    if (r.raw_index(r.field(ring, path, "first"), path + ".first", "vertex") != first)
+      r.fail(path + ".first", "expected " + std::to_string(first) + ": rings follow one another from vertex 0");
+    // Each size is at most n - first, so first stays at most n and the limit never wraps.
+    const std::size_t size = r.index(r.field(ring, path, "size"), path + ".size", n - first + 1, "ring size");
+    if (size < 3) r.fail(path + ".size", "a ring needs at least 3 vertices");
+    rings.sizes.push_back(size);
+    first += size;
+    if (kind == "outer") {
+      rings.part_of.push_back(Hierarchy_rings::outer);
+      continue;
+    }
+    const std::size_t part = r.index(r.field(ring, path, "part"), path + ".part", list.size(), "ring index");
+    if (list[part].value("kind", "") != "outer") r.fail(path + ".part", "names a ring that is not outer");
+    rings.part_of.push_back(part);
+  }
+  if (first != n)
+    r.fail("rings", "hold " + std::to_string(first) + " vertices, not the input_vertex_count " + std::to_string(n));
+  return rings;
+}
+
 Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& source) {
   const Reader r(source);
   Streamed_arrays streamed(r);
   const Json root = internal::parse_json(in, source, source, std::ref(streamed));
   if (!root.is_object()) r.fail("", "expected a JSON object");
   if (r.field(root, "", "format") != "polyblend.hierarchy") r.fail("format", "expected \"polyblend.hierarchy\"");
-  if (r.field(root, "", "version") != 1) r.fail("version", "unsupported version (this reader knows version 1)");
+  const Json& version = r.field(root, "", "version");
+  if (version != 1 && version != 2) r.fail("version", "unsupported version (this reader knows versions 1 and 2)");
   r.array(r.field(root, "", "points"), "points");
   std::vector<std::vector<std::array<Exact_coordinate, 2>>>& points = streamed.shapes;
   const std::size_t shape_count =
@@ -488,9 +535,13 @@ Hierarchy_document read_hierarchy_json(std::istream& in, const std::string& sour
   std::vector<Hierarchy_event> events = checked_events(r, streamed.raw_events, vertex_count);
   std::vector<Hierarchy_triangle> triangles = checked_triangles(r, streamed.raw_triangles, vertex_count);
   if (triangles.empty()) r.fail("triangles", "expected at least the root triangle");
-  if (r.index(r.field(root, "", "root"), "root", triangles.size(), "triangle index") != triangles.size() - 1)
-    r.fail("root", "the root must be the last triangle");
-  doc.topology = Hierarchy_topology(n, vertex_count, std::move(events), std::move(triangles));
+  Hierarchy_rings rings = version == 2 ? read_rings(r, root, n) : Hierarchy_rings::one_ring(n);
+  if (triangles.size() < rings.count()) r.fail("triangles", "expected at least one root triangle per ring");
+  const std::size_t root_index = triangles.size() - rings.count() + rings.first_part();
+  if (r.index(r.field(root, "", "root"), "root", triangles.size(), "triangle index") != root_index)
+    r.fail("root", version == 2 ? "the root must be the first outer ring's root triangle, " + std::to_string(root_index)
+                                : std::string("the root must be the last triangle"));
+  doc.topology = Hierarchy_topology(std::move(rings), vertex_count, std::move(events), std::move(triangles));
   return doc;
 }
 

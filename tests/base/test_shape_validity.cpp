@@ -106,13 +106,6 @@ namespace {
 
 using Gps_traits = CGAL::Gps_segment_traits_2<Epeck>;
 
-// A random polygon of n vertices scaled by `scale` about the origin and moved to `at`.
-Polygon_2d random_ring(std::size_t n, CGAL::Random& random, double scale, Point_2d at) {
-  Polygon_2d ring;
-  for (const auto& p : random_polygon<Epick>(n, random)) ring.push_back({at.x + scale * p.x(), at.y + scale * p.y()});
-  return ring;
-}
-
 CGAL::Polygon_2<Epeck> oriented(const Polygon_2d& ring, CGAL::Orientation orientation) {
   CGAL::Polygon_2<Epeck> p;
   for (const Point_2d& q : ring) p.push_back(Epeck::Point_2(q.x, q.y));

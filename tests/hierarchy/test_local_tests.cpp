@@ -15,7 +15,10 @@ using State = Exact_state<Epick_hierarchy_traits>;
 
 namespace {
 
-State state_of(std::vector<Point> polygon) { return State({std::move(polygon)}, Epick_hierarchy_traits()); }
+State state_of(std::vector<Point> polygon) {
+  const std::size_t n = polygon.size();
+  return State({std::move(polygon)}, {n}, Epick_hierarchy_traits());
+}
 
 // The reference: removing v keeps the polygon simple with its orientation.
 bool removal_keeps_simple(const std::vector<Point>& polygon, std::size_t v) {

@@ -247,7 +247,9 @@ TEST(Json, ImportNamesTheBadField) {
   EXPECT_NE(import_error("{").find("h.json: not valid JSON"), std::string::npos);
   EXPECT_NE(import_error("[1]").find("expected a JSON object"), std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "polyblend.hierarchy", "other")).find("format"), std::string::npos);
-  EXPECT_NE(import_error(replaced(valid_json, "\"version\": 1", "\"version\": 2")).find("version"), std::string::npos);
+  EXPECT_NE(import_error(replaced(valid_json, "\"version\": 1", "\"version\": 3")).find("version"), std::string::npos);
+  // Version 2 holds the rings, so a version 1 document relabelled lacks them.
+  EXPECT_NE(import_error(replaced(valid_json, "\"version\": 1", "\"version\": 2")).find("rings"), std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "\"vertex\": 0", "\"vertex\": 9")).find("events[0].vertex"),
             std::string::npos);
   EXPECT_NE(import_error(replaced(valid_json, "\"vertex\": 0", "\"vertex\": \"a\"")).find("events[0].vertex"),

@@ -3,6 +3,7 @@
 #ifndef POLYBLEND_SHAPE_2D_H
 #define POLYBLEND_SHAPE_2D_H
 
+#include <polyblend/base/Hierarchy_topology.h>
 #include <polyblend/base/Point_2d.h>
 
 #include <cstddef>
@@ -32,6 +33,11 @@ struct Shape_2d {
   /// The number of holes.
   std::size_t hole_count() const { return rings.size() - part_count(); }
 };
+
+/// The ring sizes and nesting of `shape`, as a hierarchy of it has them.
+Hierarchy_rings rings_of(const Shape_2d& shape);
+/// The points of every ring of `shape`, ring after ring: a hierarchy's input vertices.
+Polygon_2d joined_points(const Shape_2d& shape);
 
 /// Whether a shape is valid and, if not, the first reason found.
 struct Shape_report {

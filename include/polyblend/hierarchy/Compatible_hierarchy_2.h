@@ -129,6 +129,16 @@ class Compatible_hierarchy_2 {
   explicit Compatible_hierarchy_2(std::vector<Polygon> shapes, const Compatible_hierarchy_options& options = {},
                                   const Traits& traits = Traits());
 
+  /// Builds the hierarchies of shapes of several rings (doc/hierarchy.md,
+  /// Rings): `shapes[s][j]` is ring j of shape s, and `part_of[j]` names the
+  /// outer ring that ring j is a hole of, or is Shape_2d::outer, as in
+  /// Shape_2d. Every level of every shape is then a valid shape of these
+  /// rings. Vertex ids run ring after ring. Throws Invalid_input unless every
+  /// shape is valid (check_valid, on coordinates that must be doubles) with
+  /// these rings and ring j has one vertex count in all shapes.
+  Compatible_hierarchy_2(const std::vector<std::vector<Polygon>>& shapes, const std::vector<std::size_t>& part_of,
+                         const Compatible_hierarchy_options& options = {}, const Traits& traits = Traits());
+
   /// Wraps a topology with its points (from a file, say) without checking
   /// them; `verify_hierarchy` checks them.
   Compatible_hierarchy_2(Hierarchy_topology topology, std::vector<Polygon> points, const Traits& traits = Traits())
@@ -149,14 +159,27 @@ class Compatible_hierarchy_2 {
   /// The number of removal levels; level `level_count()` is the root triangle.
   int level_count() const { return topology_.level_count(); }
 
-  /// The polygon of shape s at a level (0 = the input, level_count() = root).
+  /// The polygon of shape s at a level (0 = the input, level_count() = root);
+  /// with several rings, their points ring after ring (see `rings`).
   Polygon polygon(std::size_t s, int level) const {
     Polygon out;
     for (Vertex_id v : topology_.polygon_at_level(level)) out.push_back(points_[s][v]);
     return out;
   }
 
+  /// The rings of shape s at a level, in ring order.
+  std::vector<Polygon> rings(std::size_t s, int level) const {
+    std::vector<Polygon> out;
+    for (const std::vector<Vertex_id>& ring : topology_.rings_at_level(level)) {
+      out.emplace_back();
+      for (Vertex_id v : ring) out.back().push_back(points_[s][v]);
+    }
+    return out;
+  }
+
  private:
+  void build(std::vector<Polygon> shapes, Hierarchy_rings rings, const Compatible_hierarchy_options& options);
+
   Traits traits_;
   Hierarchy_topology topology_;
   std::vector<Polygon> points_;
@@ -194,6 +217,13 @@ Largest_turning_distance_details largest_turning_distance_details(const std::vec
 /// all shapes have the same vertex count.
 template <class Traits>
 void validate_shapes(const std::vector<std::vector<typename Traits::Point_2>>& shapes, const Traits& traits);
+
+/// Throws Invalid_input unless `shapes` can be the input of
+/// Compatible_hierarchy_2's constructor for shapes of several rings, and
+/// returns their rings.
+template <class Traits>
+Hierarchy_rings validate_ring_shapes(const std::vector<std::vector<std::vector<typename Traits::Point_2>>>& shapes,
+                                     const std::vector<std::size_t>& part_of, const Traits& traits);
 
 /// The default traits: exact predicates, rounded refinement points; compiled into the library.
 using Epick_hierarchy_traits = Compatible_hierarchy_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>;

@@ -27,9 +27,11 @@ class Exact_state {
  public:
   using Point_2 = typename Traits::Point_2;
 
-  /// The input polygons (equal sizes, already validated) as the alive ring.
-  Exact_state(std::vector<std::vector<Point_2>> input, const Traits& traits)
-      : traits_(traits), ring_(input.front().size()), shapes_(input.size()) {
+  /// The input shapes (already validated), each its rings' points ring after
+  /// ring with `ring_sizes` vertices per ring, as the alive rings. The
+  /// indices hold every ring, so that the local tests see the other rings too.
+  Exact_state(std::vector<std::vector<Point_2>> input, const std::vector<std::size_t>& ring_sizes, const Traits& traits)
+      : traits_(traits), ring_(ring_sizes), shapes_(input.size()) {
     for (std::size_t s = 0; s < shapes_.size(); ++s) {
       Shape& shape = shapes_[s];
       shape.points = std::move(input[s]);

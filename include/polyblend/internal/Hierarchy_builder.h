@@ -33,21 +33,27 @@ class Hierarchy_builder {
  public:
   using Point_2 = typename Traits::Point_2;
 
-  Hierarchy_builder(std::vector<std::vector<Point_2>> shapes, const Compatible_hierarchy_options& options,
-                    const Traits& traits)
+  /// `shapes[s]` holds shape s's rings' points, ring after ring, as `rings` says.
+  Hierarchy_builder(std::vector<std::vector<Point_2>> shapes, const Hierarchy_rings& rings,
+                    const Compatible_hierarchy_options& options, const Traits& traits)
       : n_(shapes.size()),
         input_count_(shapes.front().size()),
-        state_(std::move(shapes), traits),
+        state_(std::move(shapes), rings.sizes, traits),
         options_(options),
         area_(n_, 0.0),
         folded_angle_sum_(n_, 0.0),
         threshold_(n_, 0.0) {
-    for (std::size_t s = 0; s < n_; ++s) {
-      const std::vector<Point_2>& points = state_.points(s);
-      shape_orientation_.push_back(CGAL::orientation_2(points.begin(), points.end(), state_.traits().kernel()));
-      Polygon_2d rounded;
-      for (const Point_2& p : points) rounded.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
-      area_[s] = std::abs(polyblend::signed_area(rounded));  // the selection's scale: doubles do
+    for (std::size_t j = 0; j < rings.count(); ++j) {
+      const std::size_t first = rings.first_vertex(j);
+      for (std::size_t s = 0; s < n_; ++s) {
+        const auto begin = state_.points(s).begin() + first, end = begin + rings.sizes[j];
+        const CGAL::Orientation o = CGAL::orientation_2(begin, end, state_.traits().kernel());
+        // The shape's interior lies inside an outer ring and outside a hole.
+        interior_orientation_.push_back(rings.is_hole(j) ? CGAL::opposite(o) : o);
+        Polygon_2d rounded;
+        for (auto p = begin; p != end; ++p) rounded.push_back({CGAL::to_double(p->x()), CGAL::to_double(p->y())});
+        area_[s] += orientation_sign(j, s) * polyblend::signed_area(rounded);  // the selection's scale: doubles do
+      }
     }
     d_max_ = std::max(0.0, options_.d_max.value_or(0.0));
     statistics_.d_max = options_.size_restriction ? d_max_ : 0.0;
@@ -60,7 +66,8 @@ class Hierarchy_builder {
     grow_to(state_.ring().capacity());
     for (Vertex_id v = 0; v < input_count_; ++v) refresh(v);
     std::size_t steps = 0;
-    while (state_.ring().size() > 3) {
+    // Every ring keeps at least 3 vertices, so this waits for all to reach their roots.
+    while (state_.ring().size() > 3 * state_.ring().ring_count()) {
       step();
       if ((++steps & 1023) == 0) report(options_.progress, state_.ring().size(), input_count_);
     }
@@ -93,7 +100,17 @@ class Hierarchy_builder {
   static double triangle_area(const Point_2& a, const Point_2& b, const Point_2& c) {
     return (cross(a, b) + cross(b, c) + cross(c, a)) / 2;
   }
-  double orientation_sign(std::size_t s) const { return shape_orientation_[s] == CGAL::COUNTERCLOCKWISE ? 1.0 : -1.0; }
+  // The orientation that has the shape's interior on its left, +1 for
+  // counterclockwise, of ring j in shape s, or of v's ring.
+  CGAL::Orientation interior_orientation(std::size_t j, std::size_t s) const {
+    return interior_orientation_[j * n_ + s];
+  }
+  double orientation_sign(std::size_t j, std::size_t s) const {
+    return interior_orientation(j, s) == CGAL::COUNTERCLOCKWISE ? 1.0 : -1.0;
+  }
+  double orientation_sign_of(Vertex_id v, std::size_t s) const { return orientation_sign(state_.ring().ring_of(v), s); }
+  // Whether v's ring is down to its root triangle: then v is never removed.
+  bool ring_done(Vertex_id v) const { return state_.ring().ring_size_of(v) <= 3; }
 
   // ----- angle vectors -------------------------------------------------
 
@@ -108,9 +125,10 @@ class Hierarchy_builder {
     const double vx = CGAL::to_double(pv.x()), vy = CGAL::to_double(pv.y());
     const double ax = CGAL::to_double(pw.x()) - vx, ay = CGAL::to_double(pw.y()) - vy;
     const double bx = CGAL::to_double(pu.x()) - vx, by = CGAL::to_double(pu.y()) - vy;
-    double theta = std::atan2(orientation_sign(s) * (ax * by - ay * bx), ax * bx + ay * by);
+    const std::size_t j = ring.ring_of(v);
+    double theta = std::atan2(orientation_sign(j, s) * (ax * by - ay * bx), ax * bx + ay * by);
     if (theta < 0) theta += 2 * pi;
-    const bool convex = (o == shape_orientation_[s]);
+    const bool convex = (o == interior_orientation(j, s));
     return convex ? std::min(theta, std::nextafter(pi, 0.0)) : std::max(theta, std::nextafter(pi, 4.0));
   }
   static double folded(double theta) { return std::min(theta, 2 * pi - theta); }
@@ -189,7 +207,7 @@ class Hierarchy_builder {
     const Alive_ring& ring = state_.ring();
     const Vertex_id u = ring.prev(v), w = ring.next(v);
     for (std::size_t s = 0; s < n_; ++s)
-      area_[s] -= orientation_sign(s) * triangle_area(state_.point(s, u), state_.point(s, v), state_.point(s, w));
+      area_[s] -= orientation_sign_of(v, s) * triangle_area(state_.point(s, u), state_.point(s, v), state_.point(s, w));
     forget_angles(v);
     events_.push_back(Hierarchy_event::removal(v, level_));
     state_.erase(v);
@@ -203,17 +221,31 @@ class Hierarchy_builder {
       if (state_.ring().contains(x)) queue(x);
   }
 
+  // With several rings, which have not reached their root triangles: a ring
+  // whose corners all enclose another ring's vertices cannot shrink by
+  // removals and corner cuts alone (doc/hierarchy.md, Rings).
+  std::string rings_left() const {
+    const Alive_ring& ring = state_.ring();
+    if (ring.ring_count() == 1) return "";
+    std::string out;
+    for (std::size_t j = 0; j < ring.ring_count(); ++j)
+      if (ring.ring_size(j) > 3)
+        out += (out.empty() ? "" : ", ") + std::string("ring ") + std::to_string(j) + " (" +
+               std::to_string(ring.ring_size(j)) + " vertices)";
+    return "; rings above their root triangle: " + out;
+  }
+
   std::size_t created() const { return state_.ring().capacity() - input_count_; }
 
   Vertex_id insert(Vertex_id a, const std::vector<Point_2>& points) {
     if (created() >= cap_)
       throw Construction_error("the construction needs more than its cap of " + std::to_string(cap_) +
-                               " created vertices (max_created_vertices)");
+                               " created vertices (max_created_vertices)" + rings_left());
     const Vertex_id b = state_.ring().next(a);
     const Vertex_id m = state_.insert(a, points);
     grow_to(state_.ring().capacity());
     for (std::size_t s = 0; s < n_; ++s)
-      area_[s] += orientation_sign(s) * triangle_area(state_.point(s, a), points[s], state_.point(s, b));
+      area_[s] += orientation_sign_of(a, s) * triangle_area(state_.point(s, a), points[s], state_.point(s, b));
     events_.push_back(Hierarchy_event::insertion(m, a, b, level_));
     refresh(m);
     refresh(a);
@@ -263,6 +295,7 @@ class Hierarchy_builder {
     while (top_is_current()) {
       Entry e = heap_.top();
       heap_.pop();
+      if (ring_done(e.v)) continue;
       if (options_.size_restriction) refine_for_size(e.v);
       const auto blocker = state_.removal_blocker(e.v).second;
       if (blocker == no_vertex) return e;
@@ -279,10 +312,11 @@ class Hierarchy_builder {
   void remove_more_at_level(const std::vector<double>& key) {
     const bool rounds = options_.schedule == Removal_schedule::rounds;
     std::vector<Entry> deferred;
-    while (state_.ring().size() > 3 && top_is_current() && (rounds || heap_.top().key == key)) {
+    while (top_is_current() && (rounds || heap_.top().key == key)) {
       Entry e = heap_.top();
       heap_.pop();
       const Vertex_id v = e.v;
+      if (ring_done(v)) continue;
       const bool adjacent = touched_at_[v] == level_;
       if (adjacent || (!rounds && options_.size_restriction && needs_split(v))) {
         deferred.push_back(std::move(e));
@@ -387,6 +421,7 @@ class Hierarchy_builder {
     int best_k = max_halvings + 1;
     std::vector<double> best_key;
     for (Vertex_id v : state_.ring().sequence()) {
+      if (ring_done(v)) continue;
       const std::vector<double> key = removal_key(v);
       for (int k = 1; k <= std::min(best_k, max_halvings); ++k) {
         if (k == best_k && !(key < best_key)) break;
@@ -400,7 +435,7 @@ class Hierarchy_builder {
     }
     if (best == no_vertex)
       throw Construction_error("no vertex can be removed and no corner can be cut (" +
-                               std::to_string(state_.ring().size()) + " vertices alive)");
+                               std::to_string(state_.ring().size()) + " vertices alive)" + rings_left());
     const double t = std::ldexp(1.0, -best_k);
     const Vertex_id u = state_.ring().prev(best), w = state_.ring().next(best);
     const std::vector<Point_2> a = points_towards(best, u, t), b = points_towards(best, w, t);
@@ -415,8 +450,8 @@ class Hierarchy_builder {
   std::size_t input_count_;
   Exact_state<Traits> state_;
   Compatible_hierarchy_options options_;
-  std::vector<CGAL::Orientation> shape_orientation_;
-  std::vector<double> angles_;  // interior angle of vertex v in shape s at [v * n + s]
+  std::vector<CGAL::Orientation> interior_orientation_;  // of ring j in shape s at [j * n + s]
+  std::vector<double> angles_;                           // interior angle of vertex v in shape s at [v * n + s]
   std::vector<std::uint32_t> version_;
   std::vector<std::vector<Vertex_id>> blocked_by_;
   std::vector<int> touched_at_;  // the level at which a neighbour of v was last removed

@@ -5,8 +5,13 @@
 #include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/internal/Exact_state.h>
 
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Surface_sweep_2_algorithms.h>
 
+#include <algorithm>
 #include <string>
 
 namespace polyblend {
@@ -45,9 +50,17 @@ class Hierarchy_verifier {
     return false;
   }
 
+  const Hierarchy_rings& rings() const { return topology_.rings(); }
+  bool several_rings() const { return rings().count() > 1; }
+
   bool check_sizes() {
     const std::size_t n = topology_.input_vertex_count(), v = topology_.vertex_count();
     if (points_.empty()) return fail("the hierarchy has no shapes");
+    if (const std::string problem = rings().problem(); !problem.empty())
+      return fail("the rings are invalid: " + problem);
+    if (rings().vertex_count() != n)
+      return fail("the rings hold " + std::to_string(rings().vertex_count()) + " vertices, not the input's " +
+                  std::to_string(n));
     if (n < 3) return fail("the input has " + std::to_string(n) + " vertices; a polygon needs at least 3");
     if (v < n)
       return fail("vertex_count " + std::to_string(v) + " is below the input vertex count " + std::to_string(n));
@@ -61,7 +74,14 @@ class Hierarchy_verifier {
     return std::vector<Point_2>(points_[s].begin(), points_[s].begin() + topology_.input_vertex_count());
   }
 
+  // Ring j of shape s at level 0.
+  std::vector<Point_2> input_ring(std::size_t s, std::size_t j) const {
+    const auto begin = points_[s].begin() + rings().first_vertex(j);
+    return std::vector<Point_2>(begin, begin + rings().sizes[j]);
+  }
+
   bool check_input() {
+    if (several_rings()) return check_ring_input();
     for (std::size_t s = 0; s < points_.size(); ++s) {
       try {
         validate_polygon(s, input_polygon(s), traits_);
@@ -74,10 +94,26 @@ class Hierarchy_verifier {
     return true;
   }
 
+  // Orientations are kept per ring and shape, at [j * shapes + s].
+  bool check_ring_input() {
+    std::vector<std::vector<std::vector<Point_2>>> shapes(points_.size());
+    for (std::size_t s = 0; s < points_.size(); ++s)
+      for (std::size_t j = 0; j < rings().count(); ++j) shapes[s].push_back(input_ring(s, j));
+    try {
+      validate_ring_shapes(shapes, rings().part_of, traits_);
+    } catch (const Invalid_input& e) {
+      return fail("level 0 is invalid: " + e.reason(), e.shape(), Result::npos, e.vertex());
+    }
+    for (std::size_t j = 0; j < rings().count(); ++j)
+      for (std::size_t s = 0; s < points_.size(); ++s)
+        orientations_.push_back(CGAL::orientation_2(shapes[s][j].begin(), shapes[s][j].end(), traits_.kernel()));
+    return true;
+  }
+
   bool check_topology() {
     Hierarchy_topology derived;
     try {
-      derived = derive_topology(topology_.input_vertex_count(), topology_.events());
+      derived = derive_topology(rings(), topology_.events());
     } catch (const Topology_error& e) {
       return fail(e.reason(), Result::npos, e.event());
     }
@@ -111,7 +147,7 @@ class Hierarchy_verifier {
   bool replay_events() {
     Points input;
     for (std::size_t s = 0; s < points_.size(); ++s) input.push_back(input_polygon(s));
-    Exact_state<Traits> state(std::move(input), traits_);
+    Exact_state<Traits> state(std::move(input), rings().sizes, traits_);
     const auto& events = topology_.events();
     for (std::size_t i = 0; i < events.size(); ++i) {
       if (i % 256 == 0) step(i);
@@ -168,7 +204,7 @@ class Hierarchy_verifier {
   bool second_opinion() {
     const auto& events = topology_.events();
     const int levels = topology_.level_count();
-    Alive_ring ring(topology_.input_vertex_count());
+    Alive_ring ring(rings().sizes);
     std::size_t k = 0;
     for (int level = 0; level <= levels; ++level) {
       for (; k < events.size() && events[k].level <= level; ++k) {
@@ -180,17 +216,65 @@ class Hierarchy_verifier {
       if (level % stride_ != 0 && level != levels) continue;
       step(events.size() + static_cast<std::size_t>(result_.levels_checked_independently));
       ++result_.levels_checked_independently;
-      const std::vector<Vertex_id> ids = ring.sequence();
-      for (std::size_t s = 0; s < points_.size(); ++s) {
-        CGAL::Polygon_2<typename Traits::Kernel> polygon;
-        for (Vertex_id v : ids) polygon.push_back(points_[s][v]);
-        if (!polygon.is_simple())
-          return fail("CGAL::Polygon_2::is_simple rejects the polygon of level " + std::to_string(level), s);
-        if (polygon.orientation() != orientations_[s])
-          return fail("the polygon of level " + std::to_string(level) + " has lost its orientation", s);
-      }
+      for (std::size_t s = 0; s < points_.size(); ++s)
+        if (!second_opinion_of(ring, s, level)) return false;
     }
     step(steps_);
+    return true;
+  }
+
+  using Kernel_polygon = CGAL::Polygon_2<typename Traits::Kernel>;
+
+  bool second_opinion_of(const Alive_ring& ring, std::size_t s, int level) {
+    std::vector<Kernel_polygon> polygons;
+    for (std::size_t j = 0; j < ring.ring_count(); ++j) {
+      polygons.emplace_back();
+      for (Vertex_id v : ring.ring_sequence(j)) polygons.back().push_back(points_[s][v]);
+      const std::string which = several_rings() ? "ring " + std::to_string(j) + " of " : "";
+      if (!polygons.back().is_simple())
+        return fail("CGAL::Polygon_2::is_simple rejects " + which + "the polygon of level " + std::to_string(level), s);
+      if (polygons.back().orientation() != orientations_[j * points_.size() + s])
+        return fail(which + "the polygon of level " + std::to_string(level) + " has lost its orientation", s);
+    }
+    return !several_rings() || rings_apart(polygons, s, level);
+  }
+
+  // Simple rings are pairwise disjoint when no two edges meet inside either
+  // (CGAL's surface sweep, in exact constructions: it computes the points
+  // where edges meet, and rounded ones find rings meeting that do not) and
+  // no two vertices coincide; disjoint rings nest as one vertex of each says
+  // (CGAL::bounded_side_2).
+  bool rings_apart(const std::vector<Kernel_polygon>& polygons, std::size_t s, int level) {
+    using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+    using Segment_traits = CGAL::Arr_segment_traits_2<Exact>;
+    const CGAL::Cartesian_converter<typename Traits::Kernel, Exact> to_exact;
+    std::vector<typename Segment_traits::Curve_2> edges;
+    std::vector<Point_2> vertices;
+    for (const Kernel_polygon& polygon : polygons) {
+      for (auto e = polygon.edges_begin(); e != polygon.edges_end(); ++e)
+        edges.emplace_back(to_exact(e->source()), to_exact(e->target()));
+      vertices.insert(vertices.end(), polygon.vertices_begin(), polygon.vertices_end());
+    }
+    const std::string at = " at level " + std::to_string(level);
+    Segment_traits segment_traits;
+    if (CGAL::do_curves_intersect(edges.begin(), edges.end(), segment_traits))
+      return fail("CGAL's surface sweep finds two rings meeting" + at, s);
+    std::sort(vertices.begin(), vertices.end(),
+              [&](const Point_2& a, const Point_2& b) { return traits_.compare_xy_2_object()(a, b) == CGAL::SMALLER; });
+    const auto equal = [&](const Point_2& a, const Point_2& b) {
+      return traits_.compare_xy_2_object()(a, b) == CGAL::EQUAL;
+    };
+    if (std::adjacent_find(vertices.begin(), vertices.end(), equal) != vertices.end())
+      return fail("two rings share a vertex" + at, s);
+    for (std::size_t j = 0; j < polygons.size(); ++j)
+      for (std::size_t k = 0; k < polygons.size(); ++k) {
+        if (k == j) continue;
+        const bool inside = polygons[k].bounded_side(*polygons[j].vertices_begin()) == CGAL::ON_BOUNDED_SIDE;
+        if (inside != (rings().part_of[j] == k))
+          return fail(
+              "ring " + std::to_string(j) + (inside ? " lies inside" : " has left") + " ring " + std::to_string(k) + at,
+              s);
+      }
     return true;
   }
 
