@@ -6,6 +6,7 @@
 #include <polyblend/handover.h>
 #include <polyblend/pictures/svg.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -21,17 +22,29 @@ struct Hierarchy_command {
   std::string kernel = "epick";
   Construction_flags construction;
 
+  // Shapes of one outer ring each take the polygons' path, the others the rings'.
+  template <class Traits>
+  Compatible_hierarchy_2<Traits> built(const std::vector<Shape_2d>& shapes) const {
+    const bool polygons =
+        std::all_of(shapes.begin(), shapes.end(), [](const Shape_2d& s) { return s.rings.size() == 1; });
+    if (!polygons) return build<Traits>(inputs, shapes, construction);
+    std::vector<Polygon_2d> outlines;
+    for (const Shape_2d& shape : shapes) outlines.push_back(shape.rings.front());
+    return build<Traits>(inputs, outlines, construction);
+  }
+
   template <class Traits>
   int run() const {
     refuse_overwriting({{"--output", output}, {"--svg", svg}}, inputs);
-    const std::vector<Polygon_2d> shapes = read_shape_files(inputs);
+    const std::vector<Shape_2d> shapes = read_shapes(inputs);
     const auto start = std::chrono::steady_clock::now();
-    const Compatible_hierarchy_2<Traits> h = build<Traits>(inputs, shapes, construction);
+    const Compatible_hierarchy_2<Traits> h = built<Traits>(shapes);
     const double seconds = seconds_since(start);
     write_hierarchy_json(output, to_document(h));
     if (!svg.empty()) write_levels_svg(svg, h.topology(), to_double_points(h));
     const Hierarchy_topology& t = h.topology();
-    std::cout << "shapes " << h.shape_count() << ", vertices " << t.input_vertex_count() << ", triangles "
+    const std::string rings = t.rings().count() > 1 ? ", rings " + std::to_string(t.rings().count()) : "";
+    std::cout << "shapes " << h.shape_count() << rings << ", vertices " << t.input_vertex_count() << ", triangles "
               << t.triangles().size() << ", levels " << t.level_count() << ", inserted vertices "
               << t.inserted_vertex_count() << " (size " << h.statistics().size_refinement_vertices << ", forced "
               << h.statistics().forced_refinement_vertices << "), d_max " << std::setprecision(4)
@@ -49,7 +62,7 @@ void add_hierarchy(CLI::App& app, int& exit_code) {
   sub->add_option(
          "shapes", cmd->inputs,
          "Input shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), all with the same "
-         "vertex count")
+         "vertex count; shapes with holes or parts (.wkt, .poly rings, .dat) need the same rings and nesting")
       ->required()
       ->check(existing_shape_file);
   sub->add_option("-o,--output", cmd->output, "Hierarchy JSON to write")->required();

@@ -118,4 +118,28 @@ Morph_options morph_options(const Construction_flags& construction, const Blende
   return {construction.options(), blending};
 }
 
+std::string ring_mismatch(const std::vector<std::string>& paths, const std::vector<Shape_2d>& shapes, std::size_t s) {
+  const Shape_2d &first = shapes[0], &shape = shapes[s];
+  const std::string prefix = paths[s] + ": ";
+  const auto rings = [](const Shape_2d& x) {
+    return std::to_string(x.rings.size()) + (x.rings.size() == 1 ? " ring" : " rings");
+  };
+  if (shape.rings.size() != first.rings.size())
+    return prefix + "has " + rings(shape) + " but " + paths[0] + " has " + rings(first) +
+           "; corresponding shapes have the same rings";
+  for (std::size_t j = 0; j < shape.rings.size(); ++j) {
+    const auto kind = [](const Shape_2d& x, std::size_t k) {
+      return x.is_hole(k) ? "a hole of ring " + std::to_string(x.part_of[k]) : std::string("an outer ring");
+    };
+    if (shape.part_of[j] != first.part_of[j])
+      return prefix + "ring " + std::to_string(j) + " is " + kind(shape, j) + " but in " + paths[0] + " it is " +
+             kind(first, j) + "; corresponding shapes nest alike";
+    if (shape.rings[j].size() != first.rings[j].size())
+      return prefix + "ring " + std::to_string(j) + " has " + std::to_string(shape.rings[j].size()) +
+             " vertices but in " + paths[0] + " it has " + std::to_string(first.rings[j].size()) +
+             "; corresponding rings have one vertex count";
+  }
+  return "";
+}
+
 }  // namespace polyblend::cli

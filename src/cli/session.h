@@ -73,6 +73,22 @@ Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, cons
                       [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
 }
 
+/// Why shape s of `shapes` (from `paths`) cannot correspond to shape 0: its
+/// rings, their nesting or their vertex counts differ; empty if it can.
+std::string ring_mismatch(const std::vector<std::string>& paths, const std::vector<Shape_2d>& shapes, std::size_t s);
+
+/// Builds the compatible hierarchies of shapes with holes or parts; errors
+/// name the files `paths`.
+template <class Traits>
+Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, const std::vector<Shape_2d>& shapes,
+                                     const Construction_flags& flags) {
+  for (std::size_t s = 1; s < shapes.size(); ++s)
+    if (const std::string why = ring_mismatch(paths, shapes, s); !why.empty()) throw File_error(why);
+  return naming_files(paths, [&] {
+    return Compatible_hierarchy_2<Traits>(kernel_rings<Traits>(shapes), shapes.front().part_of, flags.options());
+  });
+}
+
 /// A spec of one group of all vertices with equal weights: the shapes as
 /// `blend -w` blends them. The paths are made absolute, so that the spec
 /// reads the same shapes from any directory.

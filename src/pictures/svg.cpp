@@ -59,6 +59,13 @@ void Svg_canvas::polygon(int column, int row, const Polygon_2d& polygon, const s
   body_ << "<path d=\"" << svg_path_data(polygon, frame(column, row)) << "\" " << attributes << "/>\n";
 }
 
+void Svg_canvas::rings(int column, int row, const std::vector<Polygon_2d>& rings, const std::string& attributes) {
+  std::string d;
+  for (const Polygon_2d& ring : rings)
+    if (!ring.empty()) d += (d.empty() ? "" : " ") + svg_path_data(ring, frame(column, row));
+  if (!d.empty()) body_ << "<path d=\"" << d << "\" fill-rule=\"evenodd\" " << attributes << "/>\n";
+}
+
 void Svg_canvas::polyline(int column, int row, const Polygon_2d& points, const std::string& attributes) {
   if (points.empty()) return;
   std::string d = svg_path_data(points, frame(column, row));
@@ -192,8 +199,13 @@ void write_levels_svg(const std::string& path, const Hierarchy_topology& topolog
       for (Vertex_id v : ids) out.push_back(points[s][v]);
       return out;
     };
-    const Polygon_2d input = polygon_of(topology.polygon_at_level(0));
-    for (int column = 0; column <= static_cast<int>(shown.size()); ++column) canvas.fit(column, row, {input});
+    auto rings_of = [&](int level) {
+      std::vector<Polygon_2d> out;
+      for (const std::vector<Vertex_id>& ids : topology.rings_at_level(level)) out.push_back(polygon_of(ids));
+      return out;
+    };
+    const std::vector<Polygon_2d> input = rings_of(0);
+    for (int column = 0; column <= static_cast<int>(shown.size()); ++column) canvas.fit(column, row, input);
     // Coarse triangles first, so that finer ones are drawn on top.
     std::vector<std::size_t> order(triangles.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -207,10 +219,10 @@ void write_levels_svg(const std::string& path, const Hierarchy_topology& topolog
     canvas.caption(0, row, "shape " + std::to_string(s) + ": triangles by level");
     for (std::size_t k = 0; k < shown.size(); ++k) {
       const int column = static_cast<int>(k) + 1;
-      canvas.polygon(column, row, input, "fill=\"none\" stroke=\"#bbb\" stroke-width=\"0.6\"");
-      canvas.polygon(column, row, polygon_of(topology.polygon_at_level(shown[k])),
-                     "fill=\"" + level_colour(std::max(shown[k], 1), levels) +
-                         "\" fill-opacity=\"0.6\" stroke=\"#111\" stroke-width=\"1\"");
+      canvas.rings(column, row, input, "fill=\"none\" stroke=\"#bbb\" stroke-width=\"0.6\"");
+      canvas.rings(column, row, rings_of(shown[k]),
+                   "fill=\"" + level_colour(std::max(shown[k], 1), levels) +
+                       "\" fill-opacity=\"0.6\" stroke=\"#111\" stroke-width=\"1\"");
       canvas.caption(column, row, "level " + std::to_string(shown[k]));
     }
   }

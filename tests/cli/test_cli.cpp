@@ -368,12 +368,48 @@ TEST_F(Cli, CheckDecidesShapesWithHolesAndParts) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, dat + ": valid (1 part, 1 hole)")) << r.output;
   // The commands that take one outline per file say why they refuse one with holes.
-  r = run("hierarchy " + dat + " " + dat + " -o " + path("h.json"));
+  r = run("blend " + dat + " " + dat + " -o " + path("b.poly"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, dat + ": the polygon has 1 hole, so it is not one outline")) << r.output;
-  r = run("hierarchy " + donut + " " + donut + " -o " + path("h.json"));
+  r = run("blend " + donut + " " + donut + " -o " + path("b.poly"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "a hole, so it is not one outline")) << r.output;
+}
+
+// Shapes with holes from .wkt, .poly and .dat files: the hierarchy is built,
+// written as version 2 and verified, against its input shapes too; shapes
+// whose rings differ are refused naming the file and the ring.
+TEST_F(Cli, HierarchyOfShapesWithHolesVerifies) {
+  const std::string a = write("a.wkt", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (6 7, 7 8, 6 8, 6 7))");
+  const std::string b = write("b.poly", "rings 2\n4 outer\n0 0\n12 0\n12 9\n0 9\n3 hole 0\n8 6\n9 7\n8 7\n");
+  const std::string c = write("c.dat", "4 0 0 11 0 11 11 0 11\n1\n3 7 7 8 9 7 9\n");
+  Outcome r = run("hierarchy " + a + " " + b + " " + c + " -o " + path("h.json") + " --svg " + path("h.svg"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "shapes 3, rings 2, vertices 7")) << r.output;
+  std::ifstream in(path("h.json"));
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(contains(json, "\"version\": 2")) << json.substr(0, 200);
+  EXPECT_TRUE(contains(json, "{\"kind\":\"hole\",\"first\":4,\"size\":3,\"part\":0}")) << json.substr(0, 400);
+  r = run("verify " + path("h.json") + " " + a + " " + b + " " + c);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, ": valid (3 shapes")) << r.output;
+  const std::string plain = write("plain.wkt", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0))");
+  r = run("verify " + path("h.json") + " " + plain + " " + b + " " + c);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, plain + " has rings that differ from the hierarchy's")) << r.output;
+  const std::string bigger = write("d.wkt", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (6 7, 7 8, 6.5 8.5, 6 8, 6 7))");
+  r = run("hierarchy " + a + " " + bigger + " -o " + path("h2.json"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, bigger + ": ring 1 has 4 vertices but in " + a +
+                                     " it has 3; corresponding rings have one vertex count"))
+      << r.output;
+  r = run("hierarchy " + a + " " + plain + " -o " + path("h2.json"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, plain + ": has 1 ring but " + a + " has 2 rings")) << r.output;
+  const std::string touching = write("t.wkt", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (6 7, 10 8, 6 8, 6 7))");
+  r = run("hierarchy " + a + " " + touching + " -o " + path("h2.json"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, touching + ": ring 0 (outer) and ring 1 (a hole of ring 0) meet")) << r.output;
 }
 
 TEST_F(Cli, ShapesAreReadByExtension) {

@@ -39,6 +39,9 @@ class Svg_canvas {
   void fit(int column, int row, const std::vector<Polygon_2d>& contents);
   /// Draws a closed polygon in a panel with the given SVG presentation attributes.
   void polygon(int column, int row, const Polygon_2d& polygon, const std::string& attributes);
+  /// Draws the rings of a shape with holes or parts as one path of
+  /// fill-rule evenodd, so that holes stay open.
+  void rings(int column, int row, const std::vector<Polygon_2d>& rings, const std::string& attributes);
   /// Draws an open polyline in a panel.
   void polyline(int column, int row, const Polygon_2d& points, const std::string& attributes);
   /// Writes a caption under a panel.
