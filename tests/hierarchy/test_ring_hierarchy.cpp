@@ -137,8 +137,50 @@ TEST(Ring_hierarchy, EveryLevelOfRandomShapesWithHolesAndPartsIsValid) {
       EXPECT_EQ(root.parent, placing == outer ? Hierarchy_triangle::no_parent : t.ring_root(placing));
     }
   }
-  EXPECT_GE(built, 14u);
+  EXPECT_GE(built, 16u);
   EXPECT_GT(levels_checked, 300u);
+}
+
+// Parts that come to enclose a hole's vertex in every corner: a square
+// around a centred square hole (from the start), and a ring of 16 vertices
+// around a hole of 16, an "O" (once the part is down to a few corners).
+// Removals alone cannot shrink such a part, and cutting its own corners
+// can go on until the cap (the "O" did); cutting the hole's blocking
+// corners first shrinks the hole inside itself until a corner of the part
+// is free.
+TEST(Ring_hierarchy, PartsWhoseCornersAllEncloseAHoleAreBuilt) {
+  const auto circle = [](double r, std::size_t n, double cx, double cy, double turn, bool clockwise) {
+    Polygon_2d ring;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = (clockwise ? -1.0 : 1.0) * 2 * CGAL_PI * double(i) / double(n) + turn;
+      ring.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+    }
+    return ring;
+  };
+  const std::vector<std::vector<Shape_2d>> sets = {
+      {{{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{3, 3}, {3, 7}, {7, 7}, {7, 3}}}, {outer, 0}},
+       {{{{0, 0}, {12, 0}, {12, 9}, {0, 9}}, {{4, 2}, {4, 6}, {8, 6}, {8, 2}}}, {outer, 0}}},
+      {{{circle(10, 16, 0, 0, 0, false), circle(6, 16, 0, 0, 0, true)}, {outer, 0}},
+       {{circle(10, 16, 0, 0, 0.1, false), circle(6, 16, 0.5, 0, 0, true)}, {outer, 0}}}};
+  for (const Shape_2d& shape : sets[0]) {
+    // No corner of the square can go: its triangle holds a vertex of the hole.
+    const Polygon_2d& part = shape.rings[0];
+    for (std::size_t v = 0; v < part.size(); ++v) {
+      const auto k =
+          to_kernel<Epick>({part[(v + part.size() - 1) % part.size()], part[v], part[(v + 1) % part.size()]});
+      const CGAL::Triangle_2<Epick> corner(k[0], k[1], k[2]);
+      bool encloses = false;
+      for (const Point_2d& p : shape.rings[1]) encloses |= !corner.has_on_unbounded_side({p.x, p.y});
+      ASSERT_TRUE(encloses) << "corner " << v;
+    }
+  }
+  for (const std::vector<Shape_2d>& shapes : sets) {
+    for (const Shape_2d& shape : shapes) ASSERT_TRUE(check_valid(shape));
+    const Hierarchy h = build(shapes);
+    EXPECT_GT(h.statistics().forced_refinements, 0u);
+    const Verification_result verdict = verify_hierarchy(h);
+    EXPECT_TRUE(verdict) << verdict.message();
+  }
 }
 
 // A hierarchy of a square with a hole near one corner removes the corner

@@ -40,6 +40,7 @@ class Hierarchy_builder {
         input_count_(shapes.front().size()),
         state_(std::move(shapes), rings.sizes, traits),
         options_(options),
+        rings_(rings),
         area_(n_, 0.0),
         folded_angle_sum_(n_, 0.0),
         threshold_(n_, 0.0) {
@@ -414,9 +415,34 @@ class Hierarchy_builder {
     return ok;
   }
 
-  // Cuts the corner that can be cut farthest from its vertex (ties: the
-  // smallest angle vector, then the smallest id), then removes that vertex.
+  // A corner of a hole down to its root triangle that blocks removals, the
+  // one that blocks the most (ties: the smallest id), or no_vertex. Cutting
+  // it shrinks the hole inside itself, which no other vertex can block, and
+  // may free its part's corners (doc/hierarchy.md, Rings).
+  Vertex_id blocking_hole_corner() const {
+    Vertex_id best = no_vertex;
+    std::size_t most = 0;
+    for (Vertex_id v : state_.ring().sequence()) {
+      const std::size_t j = state_.ring().ring_of(v);
+      if (!ring_done(v) || !rings_.is_hole(j) || state_.ring().ring_size(rings_.part_of[j]) <= 3) continue;
+      std::size_t blocked = 0;
+      for (Vertex_id x : blocked_by_[v]) blocked += state_.ring().contains(x) ? 1 : 0;
+      if (blocked > most) {
+        best = v;
+        most = blocked;
+      }
+    }
+    return best;
+  }
+
+  // Cuts a blocking hole's corner at its middle if there is one; else the
+  // corner that can be cut farthest from its vertex (ties: the smallest angle
+  // vector, then the smallest id). Then removes that vertex.
   void cut_corner() {
+    if (const Vertex_id h = blocking_hole_corner(); h != no_vertex && corner_can_be_cut(h, 1)) {
+      cut_corner_at(h, 1);
+      return;
+    }
     Vertex_id best = no_vertex;
     int best_k = max_halvings + 1;
     std::vector<double> best_key;
@@ -436,12 +462,16 @@ class Hierarchy_builder {
     if (best == no_vertex)
       throw Construction_error("no vertex can be removed and no corner can be cut (" +
                                std::to_string(state_.ring().size()) + " vertices alive)" + rings_left());
-    const double t = std::ldexp(1.0, -best_k);
-    const Vertex_id u = state_.ring().prev(best), w = state_.ring().next(best);
-    const std::vector<Point_2> a = points_towards(best, u, t), b = points_towards(best, w, t);
+    cut_corner_at(best, best_k);
+  }
+
+  void cut_corner_at(Vertex_id v, int k) {
+    const double t = std::ldexp(1.0, -k);
+    const Vertex_id u = state_.ring().prev(v), w = state_.ring().next(v);
+    const std::vector<Point_2> a = points_towards(v, u, t), b = points_towards(v, w, t);
     insert(u, a);
-    insert(best, b);
-    remove(best);
+    insert(v, b);
+    remove(v);
     ++statistics_.forced_refinements;
     statistics_.forced_refinement_vertices += 2;
   }
@@ -450,6 +480,7 @@ class Hierarchy_builder {
   std::size_t input_count_;
   Exact_state<Traits> state_;
   Compatible_hierarchy_options options_;
+  Hierarchy_rings rings_;
   std::vector<CGAL::Orientation> interior_orientation_;  // of ring j in shape s at [j * n + s]
   std::vector<double> angles_;                           // interior angle of vertex v in shape s at [v * n + s]
   std::vector<std::uint32_t> version_;
