@@ -1,3 +1,4 @@
+#include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Shape_2d.h>
 
 #include "base/Simplicity_sweep.h"
@@ -5,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 namespace polyblend {
@@ -23,6 +25,20 @@ Polygon_2d joined_points(const Shape_2d& shape) {
   Polygon_2d out;
   for (const Polygon_2d& ring : shape.rings) out.insert(out.end(), ring.begin(), ring.end());
   return out;
+}
+
+Shape_2d shape_of(const Hierarchy_rings& rings, const Polygon_2d& points) {
+  if (points.size() < rings.vertex_count())
+    throw Invalid_input(
+        Invalid_input::npos, Invalid_input::npos,
+        std::to_string(points.size()) + " points for rings of " + std::to_string(rings.vertex_count()) + " vertices");
+  Shape_2d shape{{}, rings.part_of};
+  auto next = points.begin();
+  for (std::size_t size : rings.sizes) {
+    shape.rings.emplace_back(next, next + static_cast<std::ptrdiff_t>(size));
+    next += static_cast<std::ptrdiff_t>(size);
+  }
+  return shape;
 }
 
 namespace {

@@ -191,10 +191,26 @@ bool wide_lanes() { return false; }
 void allow_wide_lanes(bool) {}
 #endif
 
+namespace {
+
+// The options, refusing what the blend of shapes with several rings does
+// not do yet: the repair and the relaxation work on one polygon.
+const Blender_options& supported(const Numeric_hierarchy& h, const Blender_options& options) {
+  const std::size_t rings = h.topology().rings().count();
+  if (rings > 1 && (options.repair || options.relaxation_steps > 0))
+    throw Invalid_input(npos, npos,
+                        "the shapes have " + std::to_string(rings) +
+                            " rings, and the repair and the relaxation of shapes with several rings are not "
+                            "supported yet");
+  return options;
+}
+
+}  // namespace
+
 Blender_engine::Blender_engine(const Numeric_hierarchy& hierarchy, const Blender_options& options)
     : hierarchy_(hierarchy),
       layout_(layout_of(hierarchy_)),
-      options_(options),
+      options_(supported(hierarchy, options)),
       repair_(options.repair ? std::make_unique<Level_repair>(hierarchy_) : nullptr),
       relaxation_(options.relaxation_steps > 0 ? std::make_unique<Relaxation>(layout_) : nullptr),
       shape_weights_((hierarchy.triangle_count() + 1) / 2 * 2 * hierarchy.shape_count()),
@@ -283,16 +299,17 @@ void Blender_engine::plan_placement_order() {
     const std::size_t size = std::min(block, count - first);
     for (std::size_t i = 0; i < size; ++i) {
       const Step& step = steps_[first + i];
-      // The root writes its three vertices.
+      // A root writes its three vertices (and is placed apart, place_roots).
+      const bool root = first + i < layout_.root_count;
       const std::uint32_t reads[] = {step.start, step.end, step.base[0].from, step.base[1].from};
-      const std::uint32_t writes[] = {first + i == 0 ? step.start : step.base[0].to,
-                                      first + i == 0 ? step.end : step.base[1].to, step.detail};
+      const std::uint32_t writes[] = {root ? step.start : step.base[0].to, root ? step.end : step.base[1].to,
+                                      step.detail};
       int d = 0;
-      if (first + i > 0)
+      if (!root)
         for (std::uint32_t point : reads) d = std::max(d, written[point] + 1);
       for (std::uint32_t point : writes) d = std::max({d, written[point], read[point]});
       depth[i] = d;
-      if (first + i > 0)
+      if (!root)
         for (std::uint32_t point : reads) read[point] = std::max(read[point], d);
       for (std::uint32_t point : writes) written[point] = d;
       touched.insert(touched.end(), std::begin(reads), std::end(reads));
@@ -414,26 +431,49 @@ void Blender_engine::turn_block(std::size_t first, std::size_t size) {
   turn_slots<Lanes>(done, end, direction, base, apex_x, apex_y, half_base, apex);
 }
 
-// The root, slot 0 of the first block: at the weighted mean of the shapes'
-// root base midpoints, scale 1.
-void Blender_engine::place_root(const Frame_weights& f, Blend_trace* trace) {
+// The roots among the slots [first, first + size) of a block, at scale 1;
+// returns how many there are. The first part's root, slot 0, goes to the
+// weighted mean of the shapes' root base midpoints; every other ring's root
+// goes to its blended offset in the frame of its parent root as placed
+// (doc/blending.md, Rings), so that a rigid motion of the inputs moves all
+// rings alike.
+std::size_t Blender_engine::place_roots(const Frame_weights& f, std::size_t first, std::size_t size,
+                                        Blend_trace* trace) {
   const Numeric_hierarchy& h = hierarchy_;
-  Lanes mid = 0.0;
-  for (std::size_t s = 0; s < h.shape_count(); ++s) mid += f.shape[2 * s] * Lanes::load(layout_.root_midpoint[s]);
-  const Lanes half = Lanes::load(half_base_[0]);
-  const Step& step = steps_[0];
-  const Lanes start = mid - half, end = mid + half, apex = mid + Lanes::load(apex_[0]);
-  start.store(&state_[step.start]);
-  end.store(&state_[step.end]);
-  apex.store(&state_[step.detail]);
-  if (trace)
-    trace->triangles.push_back({layout_.order[0],
-                                h.level_count(),
-                                {{start.point(), end.point()}},
-                                {{start.point(), end.point()}},
-                                apex.point(),
-                                base_[0],
-                                1.0});
+  const std::size_t n = h.shape_count(), end = std::min(first + size, layout_.root_count);
+  for (std::size_t k = first; k < end; ++k) {
+    const double* w = f.shape + (k / 2 * f.pair_stride) * 2 + k % 2;
+    Lanes mid = 0.0;
+    if (k == 0) {
+      for (std::size_t s = 0; s < n; ++s) mid += w[2 * s] * Lanes::load(layout_.root_midpoint[s]);
+    } else {
+      Point_2d offset{0.0, 0.0};
+      for (std::size_t s = 0; s < n; ++s) {
+        const Point_2d& o = layout_.root_offset[k * n + s];
+        offset = {offset.x + w[2 * s] * o.x, offset.y + w[2 * s] * o.y};
+      }
+      const Step& parent = steps_[layout_.parent_slot[k]];
+      const Lanes from = Lanes::load(&state_[parent.start]), to = Lanes::load(&state_[parent.end]);
+      const Lanes along = (to - from) * (1.0 / edge_length(from, to));
+      const Point_2d e = along.point();
+      mid = 0.5 * (from + to) + Lanes(offset.x * e.x - offset.y * e.y, offset.x * e.y + offset.y * e.x);
+    }
+    const Lanes half = Lanes::load(half_base_[k - first]);
+    const Step& step = steps_[k];
+    const Lanes start = mid - half, finish = mid + half, apex = mid + Lanes::load(apex_[k - first]);
+    start.store(&state_[step.start]);
+    finish.store(&state_[step.end]);
+    apex.store(&state_[step.detail]);
+    if (trace)
+      trace->triangles.push_back({layout_.order[k],
+                                  h.level_count(),
+                                  {{start.point(), finish.point()}},
+                                  {{start.point(), finish.point()}},
+                                  apex.point(),
+                                  base_[k - first],
+                                  1.0});
+  }
+  return end > first ? end - first : 0;
 }
 
 // The slots [first + lo, first + hi) of a block, in placement order
@@ -515,8 +555,7 @@ void Blender_engine::reconstruct_slots(const Frame_weights& f, Count n, std::siz
     blend_block(f, n, first, size);
     turn_block(first, size);
     keep_local_triangles(first, size);
-    if (first == 0) place_root(f, trace);
-    place_slots<traced, traced>(f, first, first == 0 ? 1 : 0, size, trace);
+    place_slots<traced, traced>(f, first, place_roots(f, first, size, trace), size, trace);
   }
 }
 
@@ -531,12 +570,8 @@ void Blender_engine::reconstruct_repaired_slots(const Frame_weights& f, Count n,
     blend_block(f, n, first, size);
     turn_block(first, size);
     keep_local_triangles(first, size);
-    std::size_t lo = 0;
-    if (first == 0) {
-      place_root(f, trace);
-      repair_->start(state_.data(), internal::heaviest_shape(h.shape_count(), f.shape, 2), report_);
-      lo = 1;
-    }
+    std::size_t lo = place_roots(f, first, size, trace);
+    if (first == 0) repair_->start(state_.data(), internal::heaviest_shape(h.shape_count(), f.shape, 2), report_);
     while (lo < size) {
       const int level = triangles[layout_.order[first + lo]].level;
       const std::size_t level_end = layout_.level_first_slot[level - 1];
@@ -553,15 +588,15 @@ void Blender_engine::reconstruct_repaired_slots(const Frame_weights& f, Count n,
 template <bool traced>
 void Blender_engine::reconstruct(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   if constexpr (traced) trace->triangles.clear();
-  // The root is placed even when the reconstruction stops at its level.
-  const std::size_t end = std::max<std::size_t>(layout_.level_first_slot[stop_level], 1);
+  // The roots are placed even when the reconstruction stops at their level.
+  const std::size_t end = std::max(layout_.level_first_slot[stop_level], layout_.root_count);
   with_shape_count(hierarchy_.shape_count(), [&](auto n) { reconstruct_slots<traced>(f, n, end, trace); });
 }
 
 template <bool traced>
 void Blender_engine::reconstruct_repaired(const Frame_weights& f, int stop_level, Blend_trace* trace) {
   if constexpr (traced) trace->triangles.clear();
-  const std::size_t end = std::max<std::size_t>(layout_.level_first_slot[stop_level], 1);
+  const std::size_t end = std::max(layout_.level_first_slot[stop_level], layout_.root_count);
   with_shape_count(hierarchy_.shape_count(), [&](auto n) { reconstruct_repaired_slots<traced>(f, n, end, trace); });
 }
 

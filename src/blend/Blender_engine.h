@@ -96,7 +96,7 @@ class Blender_engine {
   template <class Count, class Ids>
   Rigid_motion fit_to_inputs(const Frame_weights& f, Count n, const Ids& ids, const Centred_shapes& shapes);
   void turn_block(std::size_t first, std::size_t size);
-  void place_root(const Frame_weights& f, Blend_trace* trace);
+  std::size_t place_roots(const Frame_weights& f, std::size_t first, std::size_t size, Blend_trace* trace);
   template <bool traced, bool in_slot_order>
   void place_slots(const Frame_weights& f, std::size_t first, std::size_t lo, std::size_t hi, Blend_trace* trace);
   template <bool traced, bool scaled, bool in_slot_order>

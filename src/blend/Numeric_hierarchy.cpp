@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace polyblend {
 
@@ -45,21 +46,26 @@ void check_points(const Numeric_layout& layout) {
 void check_topology(const Hierarchy_topology& topology) {
   const std::vector<Hierarchy_triangle>& triangles = topology.triangles();
   if (triangles.empty()) refuse_topology("no triangle");
-  if (topology.rings().count() > 1)
-    throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
-                        "the hierarchy is of shapes with " + std::to_string(topology.rings().count()) +
-                            " rings, and blending shapes of several rings is not supported yet");
-  if (topology.input_vertex_count() < 3 || topology.vertex_count() < topology.input_vertex_count())
+  const Hierarchy_rings& rings = topology.rings();
+  if (const std::string problem = rings.problem(); !problem.empty()) refuse_topology(problem);
+  if (topology.input_vertex_count() < 3 || topology.vertex_count() < topology.input_vertex_count() ||
+      rings.vertex_count() != topology.input_vertex_count() || triangles.size() < rings.count())
     refuse_topology("inconsistent vertex counts");
-  const std::size_t root = topology.root();
+  const std::size_t root = topology.root(), first_root = topology.ring_root(0);
   if (triangles[root].level < 1) refuse_topology("the root has a level below 1");
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const Hierarchy_triangle& tri = triangles[t];
     const std::string name = "triangle " + std::to_string(t);
     for (Vertex_id v : {tri.detail, tri.base[0], tri.base[1]})
       if (v >= topology.vertex_count()) refuse_topology(name + " has vertex id " + std::to_string(v) + " out of range");
-    if (t == root) {
-      if (tri.parent != Hierarchy_triangle::no_parent) refuse_topology("the root (last triangle) has a parent");
+    if (t >= first_root) {
+      // The roots are placed by the rule of doc/hierarchy.md, Rings.
+      const std::size_t placing = rings.placing_ring(t - first_root);
+      const std::size_t parent =
+          placing == Hierarchy_rings::outer ? Hierarchy_triangle::no_parent : topology.ring_root(placing);
+      if (tri.parent != parent || tri.level != triangles[root].level)
+        refuse_topology(name + ", the root of ring " + std::to_string(t - first_root) +
+                        ", is not at the top level with the parent that its ring's place gives it");
       continue;
     }
     if (tri.level < 1) refuse_topology(name + " has level " + std::to_string(tri.level) + " below 1");
@@ -79,10 +85,19 @@ void lay_out_slots(Numeric_layout& l) {
   order.resize(count);
   std::iota(order.begin(), order.end(), std::size_t(0));
   // Reconstruction undoes the construction: higher levels first, and within
-  // a level the latest removal first.
+  // a level the latest removal first. The roots come first, each after the
+  // root that places it: the first part's, the other parts', the holes'.
+  const Hierarchy_rings& rings = l.topology.rings();
+  const std::size_t first_root = l.topology.ring_root(0);
+  const auto root_rank = [&](std::size_t t) {
+    const std::size_t j = t - first_root;
+    return std::pair<int, std::size_t>(j == rings.first_part() ? 0 : rings.is_hole(j) ? 2 : 1, j);
+  };
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (a >= first_root && b >= first_root) return root_rank(a) < root_rank(b);
     return triangles[a].level != triangles[b].level ? triangles[a].level > triangles[b].level : a > b;
   });
+  l.root_count = rings.count();
   slot.resize(count);
   detail.resize(count);
   base_start.resize(count);
@@ -103,6 +118,11 @@ void lay_out_slots(Numeric_layout& l) {
   l.level_first_slot.assign(per_level.size(), 0);
   for (int level = top - 1; level >= 0; --level)
     l.level_first_slot[level] = l.level_first_slot[level + 1] + per_level[level + 1];
+}
+
+Point_2d base_midpoint(const Polygon_2d& points, const Numeric_layout& l, std::size_t k) {
+  const Point_2d &u = points[l.base_start[k]], &w = points[l.base_end[k]];
+  return {0.5 * (u.x + w.x), 0.5 * (u.y + w.y)};
 }
 
 void measure_triangles(Numeric_layout& l) {
@@ -145,10 +165,17 @@ void measure_triangles(Numeric_layout& l) {
           if (internal::wrap_angle(difference) != difference) close_angles[p] = 0;
         }
   l.root_midpoint.resize(n);
-  for (std::size_t s = 0; s < n; ++s) {
-    const Point_2d &u = points[s][base_start[0]], &w = points[s][base_end[0]];
-    l.root_midpoint[s] = {0.5 * (u.x + w.x), 0.5 * (u.y + w.y)};
-  }
+  for (std::size_t s = 0; s < n; ++s) l.root_midpoint[s] = base_midpoint(points[s], l, 0);
+  l.root_offset.assign(l.root_count * n, {0.0, 0.0});
+  for (std::size_t k = 1; k < l.root_count; ++k)
+    for (std::size_t s = 0; s < n; ++s) {
+      const std::size_t p = parent_slot[k];
+      const Point_2d &u = points[s][base_start[p]], &w = points[s][base_end[p]];
+      const Point_2d from = base_midpoint(points[s], l, p), to = base_midpoint(points[s], l, k);
+      const Point_2d uw{w.x - u.x, w.y - u.y}, d{to.x - from.x, to.y - from.y};
+      const double b = std::hypot(uw.x, uw.y);  // at least min_blend_length, as checked above
+      l.root_offset[k * n + s] = {(d.x * uw.x + d.y * uw.y) / b, (uw.x * d.y - uw.y * d.x) / b};
+    }
 }
 
 std::shared_ptr<const Numeric_layout> lay_out(Hierarchy_topology topology, std::vector<Polygon_2d> points) {

@@ -62,7 +62,7 @@ void centre_shapes(const std::vector<Polygon_2d>& shapes, const Ids& ids, Centre
   }
 }
 
-/// Triangles flat in reconstruction order, the root first and then the
+/// Triangles flat in reconstruction order, the roots first and then the
 /// levels from the top down to level 1 (within a level, latest removal
 /// first), two consecutive slots per record and shape.
 struct Numeric_layout {
@@ -86,6 +86,13 @@ struct Numeric_layout {
   std::vector<unsigned char> close_angles;
 
   std::vector<Point_2d> root_midpoint;
+  // Slots [0, root_count) hold the rings' roots, the first part's at 0
+  // (doc/blending.md, Rings). Per root slot k and shape s, at k * n + s: the
+  // root's base midpoint from its parent root's, in that root's base frame
+  // (x along the base, y across it to the left), as the apex coordinates
+  // are; zeros for slot 0.
+  std::size_t root_count = 1;
+  std::vector<Point_2d> root_offset;
   Centred_shapes centred_inputs;  // the output polygon's vertices
 
   std::size_t shape_count() const { return points.size(); }

@@ -1,15 +1,20 @@
 // Compatible hierarchies of shapes with holes and parts: every level of
 // every shape stays a valid shape of the same rings, the verifier catches
-// rings that come to meet, and hierarchy JSON version 2 keeps the rings.
+// rings that come to meet, hierarchy JSON version 2 keeps the rings, and
+// the blend places every ring.
 #include "test_support.h"
 
 #include <polyblend/base/Shape_2d.h>
+#include <polyblend/base/shape_measures.h>
+#include <polyblend/blend/Blender.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/io/hierarchy_json.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -316,13 +321,111 @@ TEST(Ring_hierarchy, JsonRefusesRingsThatDoNotAddUp) {
   EXPECT_NE(refusal(hole_kind).find("not outer"), std::string::npos) << refusal(hole_kind);
 }
 
-TEST(Ring_hierarchy, BlendingRingsIsRefusedUntilItIsSupported) {
+// Shape s moved by a rotation about the origin, a scale and a shift.
+Shape_2d moved(const Shape_2d& shape, double angle, double scale, Point_2d shift) {
+  Shape_2d out = shape;
+  const double c = std::cos(angle), sn = std::sin(angle);
+  for (Polygon_2d& ring : out.rings)
+    for (Point_2d& p : ring) p = {shift.x + scale * (c * p.x - sn * p.y), shift.y + scale * (sn * p.x + c * p.y)};
+  return out;
+}
+
+double largest_gap(const Polygon_2d& a, const Polygon_2d& b) {
+  double gap = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) gap = std::max(gap, std::hypot(a[i].x - b[i].x, a[i].y - b[i].y));
+  return gap;
+}
+
+double diagonal(const Polygon_2d& points) {
+  double lo_x = points[0].x, hi_x = lo_x, lo_y = points[0].y, hi_y = lo_y;
+  for (const Point_2d& p : points)
+    lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+  return std::hypot(hi_x - lo_x, hi_y - lo_y);
+}
+
+// The blend of a shape with holes and parts and its copy turned, scaled and
+// shifted is the shape at the blended scale, wherever the placement puts
+// it: every ring's root is placed in its parent root's frame, so the holes
+// and the other parts keep their places relative to the first part.
+TEST(Ring_blend, SimilarCopiesBlendIntoTheSimilarShapeInBetween) {
+  CGAL::Random random(71);
+  for (int round = 0; round < 6; ++round) {
+    const std::vector<Shape_2d> one = random_shapes(random, 1, 1 + round % 2, 1 + round % 3);
+    const Shape_2d copy = moved(one[0], 0.2 + 0.3 * round, 1.0 + 0.25 * round, {40.0 * round, -25.0});
+    std::optional<Hierarchy> h;
+    try {
+      h.emplace(build({one[0], copy}));
+    } catch (const Construction_error&) {
+      continue;  // as in EveryLevelOfRandomShapesWithHolesAndPartsIsValid
+    }
+    Blender blender(make_numeric_hierarchy(*h));
+    const Polygon_2d shape = joined_points(one[0]);
+    for (double t : {0.0, 0.3, 0.5, 1.0}) {
+      const Polygon_2d out = blender.blend({1 - t, t});
+      const double scale = 1.0 + t * 0.25 * round;
+      const Polygon_2d expected = joined_points(moved(one[0], 0.0, scale, {0, 0}));
+      const Rigid_motion m = rigid_fit(expected, out);
+      Polygon_2d placed;
+      for (const Point_2d& p : expected) placed.push_back(m(p));
+      EXPECT_LE(largest_gap(placed, out), 1e-9 * diagonal(shape) * scale) << "round " << round << ", t = " << t;
+      const Shape_report report = check_valid(shape_of(h->topology().rings(), out));
+      EXPECT_TRUE(report) << "round " << round << ", t = " << t << ": " << report.reason;
+    }
+  }
+}
+
+// The blend of shapes that differ by small changes to each vertex: every
+// frame is a valid shape with its holes in their parts, and a sole weight
+// gives that shape exactly.
+TEST(Ring_blend, BlendsOfCloseShapesAreValidShapes) {
+  CGAL::Random random(73);
+  std::size_t blended = 0;
+  for (int round = 0; round < 8; ++round) {
+    const Shape_2d base = random_shapes(random, 1, 1 + round % 2, 1 + round % 3)[0];
+    std::vector<Shape_2d> shapes = {base};
+    for (int s = 0; s < 2; ++s) {
+      Shape_2d changed = base;
+      do {
+        changed = base;
+        for (Polygon_2d& ring : changed.rings)
+          for (Point_2d& p : ring) p = {p.x + random.get_double(-0.3, 0.3), p.y + random.get_double(-0.3, 0.3)};
+      } while (!check_valid(changed));
+      shapes.push_back(changed);
+    }
+    std::optional<Hierarchy> h;
+    try {
+      h.emplace(build(shapes));
+    } catch (const Construction_error&) {
+      continue;
+    }
+    const Numeric_hierarchy numeric = make_numeric_hierarchy(*h);
+    Blender blender(numeric);
+    for (const std::vector<double>& w : {std::vector<double>{1, 1, 1}, {0.6, 0.3, 0.1}, {0.1, 0.1, 0.8}}) {
+      const Shape_report report = check_valid(shape_of(h->topology().rings(), blender.blend(w)));
+      EXPECT_TRUE(report) << "round " << round << ": " << report.reason;
+    }
+    for (std::size_t s = 0; s < 3; ++s) {
+      std::vector<double> sole(3, 0.0);
+      sole[s] = 1.0;
+      EXPECT_EQ(blender.blend(sole), joined_points(shapes[s]));
+    }
+    ++blended;
+  }
+  EXPECT_GE(blended, 5u);
+}
+
+TEST(Ring_blend, RepairAndRelaxationOfRingsAreRefused) {
   CGAL::Random random(61);
-  const Hierarchy h = buildable(random, 2, 1, 1);
-  try {
-    make_numeric_hierarchy(h);
-    FAIL() << "accepted";
-  } catch (const Invalid_input& e) {
-    EXPECT_NE(std::string(e.what()).find("not supported yet"), std::string::npos) << e.what();
+  const Numeric_hierarchy h = make_numeric_hierarchy(buildable(random, 2, 1, 1));
+  for (bool repair : {true, false}) {
+    Blender_options options;
+    options.repair = repair;
+    options.relaxation_steps = repair ? 0 : 4;
+    try {
+      Blender blender(h, options);
+      FAIL() << "accepted";
+    } catch (const Invalid_input& e) {
+      EXPECT_NE(std::string(e.what()).find("not supported yet"), std::string::npos) << e.what();
+    }
   }
 }

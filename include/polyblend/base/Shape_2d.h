@@ -38,6 +38,10 @@ struct Shape_2d {
 Hierarchy_rings rings_of(const Shape_2d& shape);
 /// The points of every ring of `shape`, ring after ring: a hierarchy's input vertices.
 Polygon_2d joined_points(const Shape_2d& shape);
+/// The shape of `rings` whose points, ring after ring, are the first ones
+/// of `points` (a blend's output): the inverse of joined_points. Throws
+/// Invalid_input when `points` has fewer than the rings' vertices.
+Shape_2d shape_of(const Hierarchy_rings& rings, const Polygon_2d& points);
 
 /// Whether a shape is valid and, if not, the first reason found.
 struct Shape_report {
