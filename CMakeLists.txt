@@ -61,6 +61,7 @@ add_library(polyblend_numeric
   # correspondence: turning functions, resampling
   src/correspondence/Turning_function_2.cpp
   src/correspondence/resample.cpp
+  src/correspondence/corresponding_shapes.cpp
   # blend: the numeric copy, weights, the blend and its repair (the ring, the
   # pull-back, the level changes and the end of a frame in repair/)
   src/blend/Numeric_hierarchy.cpp

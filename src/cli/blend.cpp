@@ -23,12 +23,24 @@ struct Blend_command {
   std::string output;
   Construction_flags construction;
 
+  // The hierarchy of the shapes read, corresponded where their vertex
+  // counts differ (shapes_to_blend).
+  Numeric_hierarchy built(const std::vector<Shape_2d>& shapes) const {
+    if (has_rings(shapes))
+      return make_numeric_hierarchy(
+          build<Epick_hierarchy_traits>(inputs, shapes_to_blend(inputs, shapes), construction));
+    std::vector<Polygon_2d> outlines;
+    for (const Shape_2d& shape : shapes) outlines.push_back(shape.rings.front());
+    return make_numeric_hierarchy(
+        build<Epick_hierarchy_traits>(inputs, shapes_to_blend(inputs, std::move(outlines)), construction));
+  }
+
   // The numeric hierarchy from the file (checked exactly first) or built.
-  Numeric_hierarchy numeric_hierarchy(const std::vector<Polygon_2d>& shapes) const {
-    if (hierarchy.empty()) return make_numeric_hierarchy(build<Epick_hierarchy_traits>(inputs, shapes, construction));
+  Numeric_hierarchy numeric_hierarchy(const std::vector<Shape_2d>& shapes) const {
+    if (hierarchy.empty()) return built(shapes);
     const Hierarchy_document doc = read_hierarchy_json(hierarchy);
     if (!inputs.empty()) {
-      const std::string mismatch = input_mismatch(doc, inputs, shapes);
+      const std::string mismatch = shapes_mismatch(doc, inputs, shapes);
       if (!mismatch.empty()) throw File_error(hierarchy + ": does not belong to the given shapes: " + mismatch);
     }
     const Verification_result check =
@@ -37,6 +49,16 @@ struct Blend_command {
             : verify_hierarchy<Epick_hierarchy_traits>(doc.topology, points_of<Epick_hierarchy_traits>(doc));
     if (!check) throw File_error(hierarchy + ": not a valid hierarchy: " + check.message());
     return numeric_hierarchy_of(doc);
+  }
+
+  // The blender of the options given, which the blend of shapes with
+  // several rings refuses in part (exit 2, naming the option).
+  Blender blender_of(const Numeric_hierarchy& h) const {
+    try {
+      return Blender(h, blending.options);
+    } catch (const Invalid_input& e) {
+      throw CLI::ValidationError(blending.options.repair ? "--repair" : "--relax", e.what());
+    }
   }
 
   int run_spec() const {
@@ -59,23 +81,28 @@ struct Blend_command {
     std::vector<std::string> read = inputs;
     if (!hierarchy.empty()) read.push_back(hierarchy);
     refuse_overwriting({{"--output", output}}, read);
-    const std::vector<Polygon_2d> shapes = hierarchy.empty() ? shapes_to_blend(inputs) : read_shape_files(inputs);
-    const Numeric_hierarchy h = numeric_hierarchy(shapes);
+    const Numeric_hierarchy h = numeric_hierarchy(read_shapes(inputs));
     std::vector<double> w = weights;
     if (w.empty()) w.assign(h.shape_count(), 1.0);
     if (blending.options.repair && method == "linear")
       throw CLI::ValidationError("--repair", "repair works on hierarchical blends only");
+    Blender blender = blender_of(h);
     Polygon_2d blended;
-    Blender blender(h, blending.options);
     try {
       blended = method == "linear" ? linear_blend(h, w) : blender.blend(w, scale);
     } catch (const Invalid_input& e) {
       throw CLI::ValidationError("--weights", e.what());
     }
-    std::vector<Polygon_2d> originals;
-    for (std::size_t s = 0; s < h.shape_count(); ++s)
-      originals.emplace_back(h.points(s).begin(), h.points(s).begin() + h.input_vertex_count());
-    write_polygon(output, blended, originals);
+    const Hierarchy_rings& rings = h.topology().rings();
+    std::vector<Shape_2d> originals;
+    for (std::size_t s = 0; s < h.shape_count(); ++s) originals.push_back(shape_of(rings, h.points(s)));
+    if (rings.count() > 1) {
+      write_shape(output, shape_of(rings, blended), originals);
+      return success;
+    }
+    std::vector<Polygon_2d> outlines;
+    for (const Shape_2d& original : originals) outlines.push_back(original.rings.front());
+    write_polygon(output, blended, outlines);
     return report_repair(blender.repair_report(), "the blend") ? success : failure;
   }
 };

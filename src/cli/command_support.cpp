@@ -40,27 +40,60 @@ std::string input_mismatch(const Hierarchy_document& doc, const std::vector<std:
   return "";
 }
 
+std::string shapes_mismatch(const Hierarchy_document& doc, const std::vector<std::string>& paths,
+                            const std::vector<Shape_2d>& shapes) {
+  for (std::size_t s = 0; s < shapes.size(); ++s)
+    if ((shapes[s].rings.size() > 1 || doc.topology.rings().count() > 1) &&
+        !(rings_of(shapes[s]) == doc.topology.rings()))
+      return paths[s] + " has rings that differ from the hierarchy's in number, nesting or vertex counts";
+  std::vector<Polygon_2d> joined;
+  for (const Shape_2d& shape : shapes) joined.push_back(joined_points(shape));
+  return input_mismatch(doc, paths, joined);
+}
+
 void write_blend_svg(const std::string& path, const std::vector<Polygon_2d>& inputs, const Polygon_2d& blended) {
+  std::vector<Shape_2d> shapes;
+  for (const Polygon_2d& input : inputs) shapes.push_back(Shape_2d::of_polygon(input));
+  write_blend_svg(path, shapes, Shape_2d::of_polygon(blended));
+}
+
+void write_blend_svg(const std::string& path, const std::vector<Shape_2d>& inputs, const Shape_2d& blended) {
   Svg_canvas canvas(1, 1, 480);
-  std::vector<Polygon_2d> all = inputs;
-  all.push_back(blended);
+  std::vector<Polygon_2d> all;
+  for (const Shape_2d& input : inputs) all.insert(all.end(), input.rings.begin(), input.rings.end());
+  all.insert(all.end(), blended.rings.begin(), blended.rings.end());
   canvas.fit(0, 0, all);
-  for (const Polygon_2d& input : inputs)
-    canvas.polygon(0, 0, input, "fill=\"none\" stroke=\"#9aa\" stroke-width=\"1\" stroke-dasharray=\"4 3\"");
-  canvas.polygon(0, 0, blended, "fill=\"#3b7dd8\" fill-opacity=\"0.35\" stroke=\"#123\" stroke-width=\"2\"");
+  for (const Shape_2d& input : inputs)
+    canvas.rings(0, 0, input.rings, "fill=\"none\" stroke=\"#9aa\" stroke-width=\"1\" stroke-dasharray=\"4 3\"");
+  canvas.rings(0, 0, blended.rings, "fill=\"#3b7dd8\" fill-opacity=\"0.35\" stroke=\"#123\" stroke-width=\"2\"");
   canvas.save(path);
 }
 
-void write_polygon(const std::string& path, const Polygon_2d& polygon, const std::vector<Polygon_2d>& inputs) {
+namespace {
+
+// A polygon or a shape of rings, by the extension of `path`: the writers
+// of both take either.
+template <class Shape>
+void write_blend_file(const std::string& path, const Shape& shape, const std::vector<Shape>& inputs) {
   const std::string extension = extension_of(path);
   if (extension == ".poly")
-    write_poly(path, polygon);
+    write_poly(path, shape);
   else if (extension == ".wkt")
-    write_text_file(path, to_wkt(polygon) + "\n");
+    write_text_file(path, to_wkt(shape) + "\n");
   else if (extension == ".svg")
-    write_blend_svg(path, inputs, polygon);
+    write_blend_svg(path, inputs, shape);
   else
     throw CLI::ValidationError("--output", "unknown output format '" + extension + "' (expected .poly, .wkt or .svg)");
+}
+
+}  // namespace
+
+void write_polygon(const std::string& path, const Polygon_2d& polygon, const std::vector<Polygon_2d>& inputs) {
+  write_blend_file(path, polygon, inputs);
+}
+
+void write_shape(const std::string& path, const Shape_2d& shape, const std::vector<Shape_2d>& inputs) {
+  write_blend_file(path, shape, inputs);
 }
 
 namespace {

@@ -32,10 +32,20 @@ void require_kernel(const std::string& kernel);
 std::string input_mismatch(const Hierarchy_document& doc, const std::vector<std::string>& paths,
                            const std::vector<Polygon_2d>& shapes);
 
-/// The inputs faintly, the blend boldly, as SVG.
+/// Why shapes with any holes and parts are not the hierarchy's level 0:
+/// their rings differ from the hierarchy's, or their points do
+/// (input_mismatch); empty when they are.
+std::string shapes_mismatch(const Hierarchy_document& doc, const std::vector<std::string>& paths,
+                            const std::vector<Shape_2d>& shapes);
+
+/// The inputs faintly, the blend boldly, as SVG (every ring, even-odd filled).
 void write_blend_svg(const std::string& path, const std::vector<Polygon_2d>& inputs, const Polygon_2d& blended);
+void write_blend_svg(const std::string& path, const std::vector<Shape_2d>& inputs, const Shape_2d& blended);
 /// A blend as .poly, .wkt or .svg (with its inputs), by the extension of `path`.
 void write_polygon(const std::string& path, const Polygon_2d& polygon, const std::vector<Polygon_2d>& inputs);
+/// A blend of shapes with holes or parts, the same way: .poly of rings,
+/// a WKT POLYGON or MULTIPOLYGON, or SVG.
+void write_shape(const std::string& path, const Shape_2d& shape, const std::vector<Shape_2d>& inputs);
 
 /// Says on standard error what the repair of `what` had to do beyond pulling
 /// vertices back; false when the output is not simple.

@@ -6,7 +6,6 @@
 #include <polyblend/handover.h>
 #include <polyblend/pictures/svg.h>
 
-#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -25,9 +24,7 @@ struct Hierarchy_command {
   // Shapes of one outer ring each take the polygons' path, the others the rings'.
   template <class Traits>
   Compatible_hierarchy_2<Traits> built(const std::vector<Shape_2d>& shapes) const {
-    const bool polygons =
-        std::all_of(shapes.begin(), shapes.end(), [](const Shape_2d& s) { return s.rings.size() == 1; });
-    if (!polygons) return build<Traits>(inputs, shapes, construction);
+    if (has_rings(shapes)) return build<Traits>(inputs, shapes, construction);
     std::vector<Polygon_2d> outlines;
     for (const Shape_2d& shape : shapes) outlines.push_back(shape.rings.front());
     return build<Traits>(inputs, outlines, construction);

@@ -2,6 +2,7 @@
 // (corresponding_outlines), one .poly per input.
 #include "command_support.h"
 #include "commands.h"
+#include "session.h"
 #include "shape_files.h"
 
 #include <polyblend/base/limits.h>
@@ -97,13 +98,30 @@ struct Resample_command {
     std::vector<Output_file> files;
     for (const std::string& output : outputs) files.push_back({"--output", output});
     refuse_overwriting(files, inputs);
-    const std::vector<Polygon_2d> outlines = read_shape_files(inputs);
+    const std::vector<Shape_2d> read = read_shapes(inputs);
+    if (has_rings(read)) return run_rings(read, options, outputs);
+    std::vector<Polygon_2d> outlines;
+    for (const Shape_2d& shape : read) outlines.push_back(shape.rings.front());
     const std::vector<Polygon_2d> shapes =
         naming_files(inputs, [&] { return corresponding_outlines(outlines, n, options); });
     create_directories(directory);
     for (std::size_t s = 0; s < shapes.size(); ++s) write_poly(outputs[s], shapes[s]);
     std::cout << "resample: " << shapes.size() << " outlines of " << n << " corresponding vertices -> " << directory
               << '\n';
+    return success;
+  }
+
+  // Shapes with holes or parts: their rings matched and resampled
+  // (corresponding_shapes), written as .poly files of rings.
+  int run_rings(const std::vector<Shape_2d>& read, const Correspondence_options& options,
+                const std::vector<std::string>& outputs) const {
+    if (!keep.empty())
+      throw CLI::ValidationError("--keep", "anchors name vertices of outlines, not of shapes with holes or parts");
+    const std::vector<Shape_2d> shapes = naming_files(inputs, [&] { return corresponding_shapes(read, n, options); });
+    create_directories(directory);
+    for (std::size_t s = 0; s < shapes.size(); ++s) write_poly(outputs[s], shapes[s]);
+    std::cout << "resample: " << shapes.size() << " shapes of " << shapes.front().rings.size() << " rings, " << n
+              << " corresponding vertices -> " << directory << '\n';
     return success;
   }
 };
@@ -116,7 +134,8 @@ void add_resample(CLI::App& app, int& exit_code) {
       app.add_subcommand("resample", "Resample outlines by arc length into corresponding shapes of N vertices");
   sub->add_option(
          "shapes", cmd->inputs,
-         "Outlines (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), the first one the reference")
+         "Outlines (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), or shapes with holes or "
+         "parts, the first one the reference")
       ->required()
       ->check(existing_shape_file);
   sub->add_option("-n,--vertices", cmd->n, "The vertex count of every output, at least 3")

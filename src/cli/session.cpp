@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -116,6 +117,10 @@ std::string group_colour(const Blend_spec& spec, std::size_t g) {
 
 Morph_options morph_options(const Construction_flags& construction, const Blender_options& blending) {
   return {construction.options(), blending};
+}
+
+bool has_rings(const std::vector<Shape_2d>& shapes) {
+  return std::any_of(shapes.begin(), shapes.end(), [](const Shape_2d& s) { return s.rings.size() > 1; });
 }
 
 std::string ring_mismatch(const std::vector<std::string>& paths, const std::vector<Shape_2d>& shapes, std::size_t s) {

@@ -73,6 +73,10 @@ Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, cons
                       [&] { return Compatible_hierarchy_2<Traits>(kernel_points<Traits>(shapes), flags.options()); });
 }
 
+/// Whether a shape of `shapes` has holes or several parts: then all take
+/// the path of shapes with rings, else that of polygons.
+bool has_rings(const std::vector<Shape_2d>& shapes);
+
 /// Why shape s of `shapes` (from `paths`) cannot correspond to shape 0: its
 /// rings, their nesting or their vertex counts differ; empty if it can.
 std::string ring_mismatch(const std::vector<std::string>& paths, const std::vector<Shape_2d>& shapes, std::size_t s);

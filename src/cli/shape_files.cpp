@@ -2,6 +2,7 @@
 
 #include <polyblend/correspondence/resample.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -16,7 +17,10 @@ std::string stem_of(const std::string& path) {
 }
 
 std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths) {
-  std::vector<Polygon_2d> shapes = read_shape_files(paths);
+  return shapes_to_blend(paths, read_shape_files(paths));
+}
+
+std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths, std::vector<Polygon_2d> shapes) {
   std::string counts;
   for (const Polygon_2d& p : shapes) counts += (counts.empty() ? "" : ", ") + std::to_string(p.size());
   bool corresponded = false;
@@ -24,6 +28,25 @@ std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths) {
   if (corresponded)
     std::cerr << "polyblend: note: the shapes have " << counts << " vertices; blending corresponding outlines of "
               << ready.front().size() << " vertices each, by arc length (polyblend resample makes them as files)\n";
+  return ready;
+}
+
+std::vector<Shape_2d> shapes_to_blend(const std::vector<std::string>& paths, std::vector<Shape_2d> shapes) {
+  const bool alike = std::all_of(shapes.begin(), shapes.end(),
+                                 [&](const Shape_2d& s) { return rings_of(s) == rings_of(shapes.front()); });
+  if (alike) return shapes;
+  std::size_t n = 0;
+  std::string counts;
+  for (const Shape_2d& shape : shapes) {
+    const std::size_t vertices = rings_of(shape).vertex_count();
+    n = std::max(n, vertices);
+    counts += (counts.empty() ? "" : ", ") + std::to_string(vertices);
+  }
+  std::vector<Shape_2d> ready = naming_files(paths, [&] { return corresponding_shapes(shapes, n); });
+  std::cerr << "polyblend: note: the shapes' rings differ in vertex counts (" << counts
+            << " in all); blending corresponding rings of " << n
+            << " vertices in all, matched by place and resampled by arc length (polyblend resample makes them as "
+               "files)\n";
   return ready;
 }
 

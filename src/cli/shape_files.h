@@ -21,6 +21,13 @@ std::string stem_of(const std::string& path);
 /// largest count, which a note on standard error says. Throws File_error
 /// naming the file.
 std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths);
+/// The same of the outlines `shapes` already read from `paths`.
+std::vector<Polygon_2d> shapes_to_blend(const std::vector<std::string>& paths, std::vector<Polygon_2d> shapes);
+/// Shapes with holes or parts ready to blend: as read when their rings have
+/// one vertex count each; else their corresponding shapes
+/// (corresponding_shapes) of the largest vertex count in all, which a note
+/// on standard error says.
+std::vector<Shape_2d> shapes_to_blend(const std::vector<std::string>& paths, std::vector<Shape_2d> shapes);
 
 }  // namespace polyblend::cli
 

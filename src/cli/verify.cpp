@@ -12,34 +12,16 @@ namespace polyblend::cli {
 
 namespace {
 
-// Input shapes of rings must have the hierarchy's rings; then, as polygons
-// do, its level 0 points.
-std::string rings_mismatch(const Hierarchy_document& doc, const std::vector<std::string>& paths,
-                           const std::vector<Shape_2d>& shapes) {
-  for (std::size_t s = 0; s < shapes.size(); ++s)
-    if ((shapes[s].rings.size() > 1 || doc.topology.rings().count() > 1) &&
-        !(rings_of(shapes[s]) == doc.topology.rings()))
-      return paths[s] + " has rings that differ from the hierarchy's in number, nesting or vertex counts";
-  return "";
-}
-
 struct Verify_command {
   std::string hierarchy;
   std::vector<std::string> inputs;
   std::string kernel;
 
-  std::string shapes_mismatch(const Hierarchy_document& doc, const std::vector<Shape_2d>& shapes) const {
-    if (const std::string why = rings_mismatch(doc, inputs, shapes); !why.empty()) return why;
-    std::vector<Polygon_2d> joined;
-    for (const Shape_2d& shape : shapes) joined.push_back(joined_points(shape));
-    return input_mismatch(doc, inputs, joined);
-  }
-
   template <class Traits>
   int run(const Hierarchy_document& doc) const {
     const auto points = named_file(hierarchy, [&] { return points_of<Traits>(doc); });
     if (!inputs.empty()) {
-      const std::string mismatch = shapes_mismatch(doc, read_shapes(inputs));
+      const std::string mismatch = shapes_mismatch(doc, inputs, read_shapes(inputs));
       if (!mismatch.empty()) {
         std::cout << hierarchy << ": invalid: " << mismatch << '\n';
         return failure;

@@ -368,12 +368,82 @@ TEST_F(Cli, CheckDecidesShapesWithHolesAndParts) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, dat + ": valid (1 part, 1 hole)")) << r.output;
   // The commands that take one outline per file say why they refuse one with holes.
-  r = run("blend " + dat + " " + dat + " -o " + path("b.poly"));
+  r = run("distance " + dat + " " + dat);
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, dat + ": the polygon has 1 hole, so it is not one outline")) << r.output;
-  r = run("blend " + donut + " " + donut + " -o " + path("b.poly"));
+  r = run("stats " + donut + " " + donut);
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "a hole, so it is not one outline")) << r.output;
+}
+
+// A blend of shapes with holes from .wkt, .poly and .dat files is a valid
+// shape with its hole, in every output format, the same from a hierarchy
+// file; what it does not do yet is refused naming the option.
+TEST_F(Cli, BlendOfShapesWithHolesIsAShapeWithAHole) {
+  const std::string a = write("a.wkt", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (6 7, 7 8, 6 8, 6 7))");
+  const std::string b = write("b.poly", "rings 2\n4 outer\n0 0\n12 0\n12 9\n0 9\n3 hole 0\n8 6\n9 7\n8 7\n");
+  const std::string c = write("c.dat", "4 0 0 11 0 11 11 0 11\n1\n3 7 7 8 9 7 9\n");
+  const std::string shapes = a + " " + b + " " + c;
+  for (const char* method : {"hierarchical", "linear"}) {
+    Outcome r = run("blend " + shapes + " -w 0.5,0.3,0.2 --method " + method + " -o " + path("out.wkt"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    r = run("check " + path("out.wkt"));
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "valid (1 part, 1 hole)")) << method << ": " << r.output;
+  }
+  ASSERT_EQ(run("blend " + shapes + " -o " + path("out.poly")).code, 0);
+  std::ifstream poly(path("out.poly"));
+  std::string first;
+  std::getline(poly, first);
+  EXPECT_EQ(first, "rings 2");
+  ASSERT_EQ(run("blend " + shapes + " -o " + path("out.svg")).code, 0);
+  std::ifstream svg(path("out.svg"));
+  const std::string picture((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(contains(picture, "fill-rule=\"evenodd\"")) << picture.substr(0, 300);
+  ASSERT_EQ(run("hierarchy " + shapes + " -o " + path("h.json")).code, 0);
+  ASSERT_EQ(run("blend --hierarchy " + path("h.json") + " -o " + path("from-file.poly")).code, 0);
+  ASSERT_EQ(run("blend --hierarchy " + path("h.json") + " " + shapes + " -o " + path("checked.poly")).code, 0);
+  const auto text = [&](const std::string& name) {
+    std::ifstream in(path(name));
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(text("from-file.poly"), text("out.poly"));
+  EXPECT_EQ(text("checked.poly"), text("out.poly"));
+  Outcome r = run("blend " + shapes + " --repair -o " + path("r.wkt"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "--repair: the shapes have 2 rings")) << r.output;
+  r = run("blend --hierarchy " + path("h.json") + " " + a + " " + a + " " + a + " -o " + path("r.wkt"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "does not belong to the given shapes: shape 1 differs from " + a)) << r.output;
+}
+
+// Shapes with holes of other vertex counts, their rings in another order:
+// resample matches the rings by place and writes .poly files of rings that
+// blend as they are; blend corresponds them itself and says so.
+TEST_F(Cli, ResampleMatchesTheRingsOfShapesWithHoles) {
+  const std::string a = write(
+      "a.wkt", "MULTIPOLYGON (((0 0, 10 0, 10 10, 0 10, 0 0), (6 7, 7 8, 6 8, 6 7)), ((20 0, 24 0, 22 3, 20 0)))");
+  const std::string b = write("b.poly",
+                              "rings 3\n4 outer\n21 0\n25 0\n25 4\n21 4\n5 outer\n0 0\n11 0\n11 5\n11 11\n0 11\n"
+                              "5 hole 1\n6 7\n8 7\n8 9\n7 9.5\n6 9\n");
+  Outcome r = run("resample " + a + " " + b + " -n 40 -o " + path("out"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "resample: 2 shapes of 3 rings, 40 corresponding vertices")) << r.output;
+  r = run("check " + path("out/a.poly") + " " + path("out/b.poly"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  std::ifstream in(path("out/b.poly"));
+  std::string line;
+  std::vector<std::string> kinds;
+  while (std::getline(in, line))
+    if (contains(line, "outer") || contains(line, "hole")) kinds.push_back(line.substr(line.find(' ') + 1));
+  EXPECT_EQ(kinds, (std::vector<std::string>{"outer", "hole 0", "outer"}));  // in a's order
+  r = run("blend " + path("out/a.poly") + " " + path("out/b.poly") + " -o " + path("ab.wkt"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(contains(r.output, "note:")) << r.output;
+  r = run("blend " + a + " " + b + " -o " + path("ab2.wkt"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "note: the shapes' rings differ in vertex counts (10, 14 in all)")) << r.output;
+  EXPECT_EQ(run("check " + path("ab2.wkt")).code, 0);
 }
 
 // Shapes with holes from .wkt, .poly and .dat files: the hierarchy is built,

@@ -4,6 +4,7 @@
 #include "test_geometry.h"
 #include "test_support.h"
 
+#include <polyblend/base/numbers.h>
 #include <polyblend/correspondence/resample.h>
 
 #include <gtest/gtest.h>
@@ -335,4 +336,85 @@ TEST(Corresponding_outlines_errors, AnchorsTheOtherWayRound) {
   options.anchors = {{0, 1, 2}, {0, 2, 1}};
   EXPECT_EQ(std::string(refusal({square, square}, 8, options).what()),
             "shape 1: the anchors go round the outline the other way from shape 0's");
+}
+
+namespace {
+
+// A ring of n vertices on the ellipse of radii rx, ry about c, turning
+// counterclockwise, or clockwise for a hole.
+Polygon_2d ellipse(Point_2d c, double rx, double ry, std::size_t n, bool clockwise) {
+  Polygon_2d ring;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = (clockwise ? -2.0 : 2.0) * pi * static_cast<double>(i) / static_cast<double>(n);
+    ring.push_back({c.x + rx * std::cos(a), c.y + ry * std::sin(a)});
+  }
+  return ring;
+}
+
+Point_2d vertex_centroid(const Polygon_2d& ring) {
+  Point_2d c{0, 0};
+  for (const Point_2d& p : ring) c = {c.x + p.x / ring.size(), c.y + p.y / ring.size()};
+  return c;
+}
+
+}  // namespace
+
+// Two shapes of one part with a small hole on the left and a large one on
+// the right, the second with other vertex counts, its rings listed in
+// another order, moved and scaled: the rings pair up by place, every ring
+// gets one count in both, the larger hole more than the smaller, and the
+// outputs are valid with parts counterclockwise and holes clockwise.
+TEST(Corresponding_shapes, MatchesRingsByPlaceAndSharesVerticesByPerimeter) {
+  const Shape_2d a{
+      {ellipse({0, 0}, 10, 6, 40, false), ellipse({-5, 0}, 1, 1, 9, true), ellipse({4, 0}, 3, 2, 12, true)},
+      {Shape_2d::outer, 0, 0}};
+  const Shape_2d b{
+      {ellipse({100 + 2 * 4, 50}, 2 * 3.2, 2 * 2.1, 17, true), ellipse({100, 50}, 2 * 9.5, 2 * 6.5, 55, false),
+       ellipse({100 - 2 * 5.2, 50}, 2 * 1.1, 2 * 0.9, 7, true)},
+      {1, Shape_2d::outer, 1}};
+  ASSERT_TRUE(check_valid(a));
+  ASSERT_TRUE(check_valid(b));
+  const std::vector<Shape_2d> out = corresponding_shapes({a, b}, 120);
+  ASSERT_EQ(out.size(), 2u);
+  for (const Shape_2d& shape : out) {
+    EXPECT_EQ(shape.part_of, a.part_of);
+    ASSERT_EQ(shape.rings.size(), 3u);
+    EXPECT_TRUE(check_valid(shape)) << check_valid(shape).reason;
+    EXPECT_GT(signed_area(shape.rings[0]), 0);
+    EXPECT_LT(signed_area(shape.rings[1]), 0);
+    EXPECT_LT(signed_area(shape.rings[2]), 0);
+  }
+  std::size_t total = 0;
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_EQ(out[0].rings[j].size(), out[1].rings[j].size());
+    total += out[0].rings[j].size();
+  }
+  EXPECT_EQ(total, 120u);
+  EXPECT_GT(out[0].rings[2].size(), out[0].rings[1].size());
+  // Ring 1 of the output is the small hole on the left in both shapes.
+  EXPECT_LT(vertex_centroid(out[1].rings[1]).x, 100 - 5);
+  EXPECT_GT(vertex_centroid(out[1].rings[2]).x, 100 + 5);
+}
+
+TEST(Corresponding_shapes, RefusesRingsThatDoNotPairUp) {
+  const Shape_2d one{{ellipse({0, 0}, 10, 6, 40, false), ellipse({0, 0}, 2, 2, 9, true)}, {Shape_2d::outer, 0}};
+  const Shape_2d two{{ellipse({0, 0}, 4, 4, 20, false), ellipse({20, 0}, 4, 4, 20, false)},
+                     {Shape_2d::outer, Shape_2d::outer}};
+  const auto refusal = [](const std::vector<Shape_2d>& shapes, std::size_t n, Correspondence_options options = {}) {
+    try {
+      corresponding_shapes(shapes, n, options);
+    } catch (const Invalid_input& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal({one, two}, 60),
+            "shape 1: has 2 parts where the first shape has 1; corresponding shapes have the same rings");
+  EXPECT_NE(refusal({one, one}, 5).find("too few for 2 rings"), std::string::npos);
+  Correspondence_options anchored;
+  anchored.anchors = {{0}, {0}};
+  EXPECT_NE(refusal({one, one}, 60, anchored).find("anchors"), std::string::npos);
+  Shape_2d touching = one;
+  touching.rings[1] = ellipse({8, 0}, 2, 2, 9, true);  // reaches the part's edge
+  EXPECT_NE(refusal({one, touching}, 60).find("shape 1: is not a valid shape"), std::string::npos);
 }

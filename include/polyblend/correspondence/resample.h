@@ -6,6 +6,7 @@
 
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/base/Shape_2d.h>
 
 #include <cstddef>
 #include <vector>
@@ -68,6 +69,28 @@ struct Correspondence_options {
 /// `alignment_samples` < 3.
 std::vector<Polygon_2d> corresponding_outlines(const std::vector<Polygon_2d>& outlines, std::size_t n,
                                                const Correspondence_options& options = {});
+
+/// Corresponding shapes of holes and parts for blending: `n` vertices in
+/// all per shape, ring j of every output corresponding to ring j of the
+/// first shape and nested as it is (doc/correspondence.md, Shapes with holes
+/// and parts).
+///
+/// The parts of every shape are matched to the first shape's, and the holes
+/// of matched parts to each other, by where they are: each ring's vertex
+/// centroid relative to the centre of its shape's bounding box, in units of
+/// the box's diagonal, paired so that the summed squared distances are
+/// least. Each ring gets 3 vertices and a share of the rest in proportion to
+/// its mean share of its shape's perimeter. Each group of matched rings is
+/// made into corresponding outlines (corresponding_outlines with `options`),
+/// and a hole then turns clockwise from the same vertex 0.
+///
+/// Throws Invalid_input naming the shape for a shape that is not valid
+/// (check_valid), parts or holes that do not pair up in number, or an output
+/// whose rings are not a valid shape (n too small for it); and, with no
+/// shape, for anchors (they name vertices of one outline) or fewer than 3
+/// vertices per ring.
+std::vector<Shape_2d> corresponding_shapes(const std::vector<Shape_2d>& shapes, std::size_t n,
+                                           const Correspondence_options& options = {});
 
 /// Outlines ready to blend: as given when they all have one vertex count;
 /// else their corresponding outlines of the largest count
