@@ -7,9 +7,11 @@
 #include <polyblend/base/Shape_2d.h>
 #include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
+#include <polyblend/correspondence/resample.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
 #include <polyblend/io/hierarchy_json.h>
+#include <polyblend/io/shape_file.h>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <string>
 
 using namespace polyblend;
 using namespace polyblend_test;
@@ -428,4 +431,38 @@ TEST(Ring_blend, RepairAndRelaxationOfRingsAreRefused) {
       EXPECT_NE(std::string(e.what()).find("not supported yet"), std::string::npos) << e.what();
     }
   }
+}
+
+// Glyphs with counters and dots in four fonts (tests/data/glyph-rings),
+// corresponded ring by ring to 200 vertices: a set's hierarchy either
+// builds, verifies and blends into valid shapes with the glyph's rings at
+// every weight tried, or ends in a Construction_error naming the rings left
+// (doc/hierarchy.md, Rings: a part with two holes can stay blocked).
+TEST(Ring_glyphs, GlyphSetsBuildVerifyAndBlendIntoValidShapes) {
+  const std::vector<std::string> fonts = {"dejavusans", "dejavuserif", "liberationsans", "liberationserif"};
+  std::size_t built = 0;
+  for (const std::string letter : {"O", "A", "B", "D", "P", "8", "4", "small-e", "small-i"}) {
+    std::vector<Shape_2d> read;
+    for (const std::string& font : fonts)
+      read.push_back(read_shape(data_dir() + "/glyph-rings/glyph-" + font + "-" + letter + ".poly"));
+    const std::vector<Shape_2d> shapes = corresponding_shapes(read, 200);
+    std::optional<Hierarchy> h;
+    try {
+      h.emplace(build(shapes));
+    } catch (const Construction_error& e) {
+      EXPECT_NE(std::string(e.what()).find("rings above their root triangle: ring"), std::string::npos) << e.what();
+      continue;
+    }
+    ++built;
+    const Verification_result verdict = verify_hierarchy(*h);
+    ASSERT_TRUE(verdict) << letter << ": " << verdict.message();
+    Blender blender(make_numeric_hierarchy(*h));
+    for (const std::vector<double>& w : {std::vector<double>{1, 1, 1, 1}, {0.7, 0.1, 0.1, 0.1}, {0, 0.5, 0, 0.5}}) {
+      const Shape_2d out = shape_of(h->topology().rings(), blender.blend(w));
+      const Shape_report report = check_valid(out);
+      EXPECT_TRUE(report) << letter << ": " << report.reason;
+      EXPECT_EQ(out.hole_count(), read[0].hole_count()) << letter;
+    }
+  }
+  EXPECT_GE(built, 7u);
 }
