@@ -1,8 +1,10 @@
 // polyblend_bench: the benchmark suite (doc/performance.md). Benchmarks on
 // corpus sets are registered here, at run time, one per set.
+#include <polyblend/correspondence/resample.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/Compatible_hierarchy_2.h>
 #include <polyblend/io/poly.h>
+#include <polyblend/io/shape_file.h>
 
 #include <benchmark/benchmark.h>
 
@@ -121,6 +123,45 @@ void register_corpus_benchmarks() {
   }
 }
 
+using Rings = std::vector<std::vector<std::vector<Epick::Point_2>>>;
+
+void construct_rings(benchmark::State& state, const std::vector<Shape_2d>& shapes) {
+  const Rings rings = kernel_rings<Epick_hierarchy_traits>(shapes);
+  for (auto _ : state) {
+    Compatible_hierarchy_2<> h(rings, shapes.front().part_of);
+    benchmark::DoNotOptimize(h.topology().triangles().data());
+  }
+  state.counters["vertices"] = static_cast<double>(rings_of(shapes.front()).vertex_count());
+  state.counters["rings"] = static_cast<double>(shapes.front().rings.size());
+}
+
+// Glyphs with holes and parts in four fonts (tests/data/glyph-rings),
+// corresponded to 200 vertices: the construction (d_max included) and a
+// frame, against the linear blend in the same run. The sets whose
+// construction reaches its cap (doc/hierarchy.md, Rings) are left out.
+void register_ring_benchmarks() {
+  static std::vector<std::unique_ptr<std::vector<Shape_2d>>> inputs;
+  static std::vector<std::unique_ptr<Numeric_hierarchy>> hierarchies;
+  const std::string dir = POLYBLEND_BENCH_DATA_DIR "/glyph-rings/glyph-";
+  for (const std::string letter : {"O", "A", "D", "P", "4", "small-e", "small-i"}) {
+    std::vector<Shape_2d> read;
+    for (const std::string font : {"dejavusans", "dejavuserif", "liberationsans", "liberationserif"})
+      read.push_back(read_shape(dir + font + "-" + letter + ".poly"));
+    inputs.push_back(std::make_unique<std::vector<Shape_2d>>(corresponding_shapes(read, 200)));
+    const std::vector<Shape_2d>& shapes = *inputs.back();
+    hierarchies.push_back(std::make_unique<Numeric_hierarchy>(make_numeric_hierarchy(
+        Compatible_hierarchy_2<>(kernel_rings<Epick_hierarchy_traits>(shapes), shapes.front().part_of))));
+    const Numeric_hierarchy& h = *hierarchies.back();
+    const std::string name = "glyph-" + letter + "-4fonts-n200";
+    benchmark::RegisterBenchmark(("BM_ring_construct/" + name).c_str(), construct_rings, std::cref(shapes))
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_ring_blend/" + name).c_str(), blend_frame, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_ring_linear_blend/" + name).c_str(), linear_blend_frame, std::cref(h))
+        ->Unit(benchmark::kMicrosecond);
+  }
+}
+
 }  // namespace
 }  // namespace bench
 }  // namespace polyblend
@@ -128,6 +169,7 @@ void register_corpus_benchmarks() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   polyblend::bench::register_corpus_benchmarks();
+  polyblend::bench::register_ring_benchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
