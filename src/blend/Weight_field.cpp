@@ -345,13 +345,16 @@ void Weight_field::compute_depths(const Hierarchy_topology& topology) {
   const std::vector<Hierarchy_triangle>& triangles = topology.triangles();
   build_link_graph(triangles, neighbour_first_, neighbour_);
   std::vector<std::vector<std::size_t>> seeds(group_count_);
-  for (std::size_t t = 0; t + 1 < triangle_count_; ++t)
+  // A removal's triangle carries its detail vertex's group; a ring's root
+  // (one per ring, the last triangles) carries the groups of its three.
+  const std::size_t first_root = topology.ring_root(0);
+  for (std::size_t t = 0; t < first_root; ++t)
     if (vertex_group_[triangles[t].detail] != no_group) seeds[vertex_group_[triangles[t].detail]].push_back(t);
-  const Hierarchy_triangle& root = triangles[topology.root()];
-  for (Vertex_id v : {root.detail, root.base[0], root.base[1]}) {
-    const std::size_t g = vertex_group_[v];
-    if (g != no_group && (seeds[g].empty() || seeds[g].back() != topology.root())) seeds[g].push_back(topology.root());
-  }
+  for (std::size_t t = first_root; t < triangle_count_; ++t)
+    for (Vertex_id v : {triangles[t].detail, triangles[t].base[0], triangles[t].base[1]}) {
+      const std::size_t g = vertex_group_[v];
+      if (g != no_group && (seeds[g].empty() || seeds[g].back() != t)) seeds[g].push_back(t);
+    }
   constexpr std::uint32_t unreached = std::numeric_limits<std::uint32_t>::max();
   depth_.assign(group_count_ * triangle_count_, unreached);
   std::vector<std::size_t> queue;

@@ -7,6 +7,7 @@
 #include <polyblend/base/Shape_2d.h>
 #include <polyblend/base/shape_measures.h>
 #include <polyblend/blend/Blender.h>
+#include <polyblend/blend/Weight_field.h>
 #include <polyblend/correspondence/resample.h>
 #include <polyblend/handover.h>
 #include <polyblend/hierarchy/verify_hierarchy.h>
@@ -465,4 +466,34 @@ TEST(Ring_glyphs, GlyphSetsBuildVerifyAndBlendIntoValidShapes) {
     }
   }
   EXPECT_GE(built, 7u);
+}
+
+// Groups of vertices spread over every ring: one group per ring's input
+// vertices. Every ring's root carries the groups of its vertices (depth 0),
+// and every triangle is reached by every group through the link graph,
+// which joins each ring's root to the root that places it.
+TEST(Ring_blend, WeightGroupsReachEveryRing) {
+  CGAL::Random random(79);
+  for (int round = 0; round < 3; ++round) {
+    const Hierarchy h = buildable(random, 2, 1 + round % 2, 1 + round);
+    const Hierarchy_topology& t = h.topology();
+    const Hierarchy_rings& rings = t.rings();
+    std::vector<Vertex_group> groups;
+    for (std::size_t j = 0; j < rings.count(); ++j)
+      groups.push_back({{{rings.first_vertex(j), rings.first_vertex(j) + rings.sizes[j] - 1}}, false});
+    const Weight_field field(t, groups, 4.0);
+    const auto ring_of = [&](Vertex_id v) {
+      std::size_t j = 0;
+      while (v >= rings.first_vertex(j) + rings.sizes[j]) ++j;
+      return j;
+    };
+    for (std::size_t j = 0; j < rings.count(); ++j) {
+      const Hierarchy_triangle& root = t.triangles()[t.ring_root(j)];
+      for (Vertex_id v : {root.detail, root.base[0], root.base[1]})
+        if (v < rings.vertex_count()) EXPECT_EQ(field.depth(ring_of(v), t.ring_root(j)), 0u);
+    }
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      for (std::size_t k = 0; k < t.triangles().size(); ++k)
+        EXPECT_LT(field.depth(g, k), t.triangles().size()) << "group " << g << ", triangle " << k;
+  }
 }
