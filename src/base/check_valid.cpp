@@ -52,21 +52,6 @@ Shape_report fault(std::size_t ring, std::size_t other_ring, std::string reason)
   return {false, ring, other_ring, std::move(reason)};
 }
 
-// Whether q lies inside the ring, q not on it: the parity of the ring's
-// crossings of the ray from q toward +x. An edge crosses it when its ends
-// lie on either side of the line y = q.y, one end counted as above when on
-// it, and q lies to the left of the edge taken upward; both are exact.
-bool inside_ring(const Point_2d& q, const Polygon_2d& ring) {
-  bool inside = false;
-  for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-    const Point_2d &a = ring[i], &b = ring[(i + 1) % n];
-    if ((a.y > q.y) == (b.y > q.y)) continue;
-    const int side = internal::orientation(a, b, q);
-    if (b.y > a.y ? side > 0 : side < 0) inside = !inside;
-  }
-  return inside;
-}
-
 Shape_report check_structure(const Shape_2d& shape) {
   if (shape.rings.empty()) return fault(Shape_report::npos, Shape_report::npos, "a shape needs at least one ring");
   if (shape.part_of.size() != shape.rings.size())
@@ -122,10 +107,10 @@ Shape_report check_nesting(const Shape_2d& shape) {
   const std::size_t rings = shape.rings.size();
   for (std::size_t j = 0; j < rings; ++j) {
     const Point_2d& q = shape.rings[j].front();
-    if (shape.is_hole(j) && !inside_ring(q, shape.rings[shape.part_of[j]]))
+    if (shape.is_hole(j) && !internal::inside_ring(q, shape.rings[shape.part_of[j]]))
       return fault(j, shape.part_of[j], ring_name(shape, j) + " lies outside its outer ring");
     for (std::size_t k = 0; k < rings; ++k) {
-      if (k == j || (shape.is_hole(j) && k == shape.part_of[j]) || !inside_ring(q, shape.rings[k])) continue;
+      if (k == j || (shape.is_hole(j) && k == shape.part_of[j]) || !internal::inside_ring(q, shape.rings[k])) continue;
       if (shape.is_hole(j))
         return fault(j, k, ring_name(shape, j) + " lies inside " + ring_name(shape, k) + ", not only in its own part");
       return fault(j, k,

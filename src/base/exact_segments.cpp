@@ -137,6 +137,21 @@ int orientation(const Point_2d& a, const Point_2d& b, const Point_2d& c) {
   return certain != 2 ? certain : exact_orientation(a, b, c);
 }
 
+// Whether q lies inside the ring, q not on it: the parity of the ring's
+// crossings of the ray from q toward +x. An edge crosses it when its ends
+// lie on either side of the line y = q.y, one end counted as above when on
+// it, and q lies to the left of the edge taken upward; both are exact.
+bool inside_ring(const Point_2d& q, const Polygon_2d& ring) {
+  bool inside = false;
+  for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+    const Point_2d &a = ring[i], &b = ring[(i + 1) % n];
+    if ((a.y > q.y) == (b.y > q.y)) continue;
+    const int side = orientation(a, b, q);
+    if (b.y > a.y ? side > 0 : side < 0) inside = !inside;
+  }
+  return inside;
+}
+
 bool polygon_edges_meet(const Point_2d& a, const Point_2d& b, const Point_2d& c, const Point_2d& d, bool b_is_c,
                         bool d_is_a) {
   if (b_is_c && d_is_a) return true;

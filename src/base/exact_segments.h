@@ -13,6 +13,9 @@ namespace internal {
 /// The sign of the turn a -> b -> c: 1 left, -1 right, 0 collinear.
 int orientation(const Point_2d& a, const Point_2d& b, const Point_2d& c);
 
+/// Whether q lies inside `ring`, exactly; q must not lie on the ring.
+bool inside_ring(const Point_2d& q, const Polygon_2d& ring);
+
 /// Whether the edges a -> b and c -> d of one polygon meet anywhere but at
 /// the vertex that consecutive edges share: `b_is_c` when c -> d follows
 /// a -> b in the polygon, `d_is_a` when a -> b follows c -> d (both: the two

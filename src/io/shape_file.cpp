@@ -21,7 +21,8 @@ Shape_file_name split_shape_file_name(const std::string& name) {
 
 namespace {
 
-Polygon_2d read_svg_shape(const Shape_file_name& name) {
+// The options that the name's fragment gives: an outline's number or an id.
+Svg_file_options svg_options(const Shape_file_name& name) {
   Svg_file_options options;
   const std::string& f = name.fragment;
   if (!f.empty() && std::all_of(f.begin(), f.end(), [](char c) { return c >= '0' && c <= '9'; })) {
@@ -30,8 +31,10 @@ Polygon_2d read_svg_shape(const Shape_file_name& name) {
   } else {
     options.id = f;
   }
-  return read_svg_file(name.file, options);
+  return options;
 }
+
+Polygon_2d read_svg_shape(const Shape_file_name& name) { return read_svg_file(name.file, svg_options(name)); }
 
 }  // namespace
 
@@ -54,7 +57,9 @@ Polygon_2d read_shape_file(const std::string& path) {
 }
 
 Shape_2d read_shape(const std::string& path) {
-  const std::string extension = std::filesystem::path(split_shape_file_name(path).file).extension().string();
+  const Shape_file_name name = split_shape_file_name(path);
+  const std::string extension = std::filesystem::path(name.file).extension().string();
+  if (extension == ".svg") return read_svg_shape_file(name.file, svg_options(name));
   if (extension == ".wkt") return read_wkt_shape(path);
   if (extension == ".poly") return read_poly_shape(path);
   if (extension == ".dat") {

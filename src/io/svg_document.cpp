@@ -1,6 +1,8 @@
 #include <polyblend/base/limits.h>
+#include <polyblend/base/shape_measures.h>
 #include <polyblend/io/poly.h>
 #include <polyblend/io/svg_document.h>
+#include "base/exact_segments.h"
 #include "io/read_text.h"
 #include "io/svg_path_data.h"
 
@@ -180,7 +182,8 @@ Affine parse_transform(std::string_view text, const Place& place) {
 }
 
 // The properties that decide whether a shape is filled.
-const std::set<std::string, std::less<>> drawing_properties{"fill", "fill-opacity", "visibility", "display", "opacity"};
+const std::set<std::string, std::less<>> drawing_properties{"fill",       "fill-opacity", "fill-rule",
+                                                            "visibility", "display",      "opacity"};
 
 using Declarations = std::map<std::string, std::string, std::less<>>;
 
@@ -273,6 +276,7 @@ struct Drawing {
   Affine transform;
   bool filled = true;  // fill is not none or transparent
   bool fill_opacity_zero = false;
+  bool even_odd = false;  // fill-rule: evenodd; else nonzero
   bool hidden = false;    // visibility: hidden
   std::string not_drawn;  // display: none, opacity 0, inside <defs>
   bool selected = false;  // inside the element that Svg_file_options::id names
@@ -300,6 +304,8 @@ struct Outline {
   std::string not_drawn;  // Drawing::reason, or "encloses no area"
   bool selected = false;
   double area = 0;
+  std::size_t drawn_by = 0;  // the shape element (or its use) that drew it, numbered in document order
+  bool even_odd = false;     // its element's fill-rule is evenodd
 };
 
 std::string format_number(double value) {
@@ -330,6 +336,17 @@ class Document_reader {
   }
 
   Polygon_2d read() {
+    parse();
+    return chosen();
+  }
+
+  Shape_2d read_shape() {
+    parse();
+    return chosen_shape();
+  }
+
+ private:
+  void parse() {
     pugi::xml_document document;
     const pugi::xml_parse_result parsed =
         document.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
@@ -340,10 +357,8 @@ class Document_reader {
     if (svg_name(root) != "svg") place(root).fail("the root element is <" + std::string(root.name()) + ">, not <svg>");
     read_style_sheets(document);
     walk(root, Drawing{}, 0);
-    return chosen();
   }
 
- private:
   std::size_t line_at(std::size_t offset) const {
     return 1 +
            static_cast<std::size_t>(std::lower_bound(newlines_.begin(), newlines_.end(), offset) - newlines_.begin());
@@ -450,6 +465,7 @@ class Document_reader {
       if (value == "inherit") continue;
       if (name == "fill") d.filled = value != "none" && value != "transparent";
       if (name == "fill-opacity") d.fill_opacity_zero = is_zero_opacity(value);
+      if (name == "fill-rule") d.even_odd = value == "evenodd";
       if (name == "visibility") d.hidden = value == "hidden" || value == "collapse";
       if (name == "display" && value == "none" && d.not_drawn.empty()) d.not_drawn = "display none";
       if (name == "opacity" && is_zero_opacity(value) && d.not_drawn.empty()) d.not_drawn = "opacity 0";
@@ -574,8 +590,9 @@ class Document_reader {
     const std::string id = node.attribute("id").value();
     const std::string element =
         "<" + std::string(name) + (id.empty() ? "" : " id=\"" + id + "\"") + "> on line " + std::to_string(where.line);
+    ++elements_;
     for (std::size_t k = 0; k < subpaths.size(); ++k) {
-      Outline o{std::move(subpaths[k]), element, k, subpaths.size(), d.reason(), d.selected, 0};
+      Outline o{std::move(subpaths[k]), element, k, subpaths.size(), d.reason(), d.selected, 0, elements_, d.even_odd};
       for (Point_2d& p : o.points) {
         p = d.transform(p);
         if (options_.flip_y) p.y = 0.0 - p.y;  // not -p.y, which would turn 0 into -0
@@ -606,7 +623,10 @@ class Document_reader {
     return std::move(o.points);
   }
 
-  Polygon_2d chosen() {
+  // The outlines that the options choose, and the name of the choice; an
+  // empty name for the document's filled outlines, of which there is one
+  // at least.
+  std::pair<std::vector<std::size_t>, std::string> choice() const {
     std::vector<std::size_t> all(outlines_.size()), selected, drawn;
     for (std::size_t k = 0; k < outlines_.size(); ++k) {
       all[k] = k;
@@ -616,24 +636,97 @@ class Document_reader {
     if (options_.outline) {
       if (*options_.outline >= outlines_.size())
         refuse("there is no outline #" + std::to_string(*options_.outline) + "; the outlines are:", all);
-      return one_of({*options_.outline}, "outline #" + std::to_string(*options_.outline));
+      return {{*options_.outline}, "outline #" + std::to_string(*options_.outline)};
     }
     if (!options_.id.empty()) {
       if (!ids_.count(options_.id)) throw File_error(source_ + ": no element has the id \"" + options_.id + "\"");
-      return one_of(selected, "the element \"" + options_.id + "\"");
+      return {selected, "the element \"" + options_.id + "\""};
     }
     if (outlines_.empty())
       throw File_error(source_ + ": no shape (path, polygon, polyline, rect, circle, ellipse) has an outline");
-    const std::string choose = "; choose one as " + source_ + "#N or " + source_ + "#id:";
-    if (!unread_.empty()) throw File_error(unread_ + choose + listing(outlines_, all));
-    if (drawn.empty()) refuse("no outline is filled (strokes are not outlines)" + choose, all);
-    if (drawn.size() > 1)
-      refuse(std::to_string(drawn.size()) +
-                 " outlines are filled, and polyblend reads one outline per shape until it blends holes and parts" +
-                 choose,
-             drawn);
-    return std::move(outlines_[drawn.front()].points);
+    if (!unread_.empty()) throw File_error(unread_ + choose_one() + listing(outlines_, all));
+    if (drawn.empty()) refuse("no outline is filled (strokes are not outlines)" + choose_one(), all);
+    return {drawn, ""};
   }
+
+  std::string choose_one() const { return "; choose one as " + source_ + "#N or " + source_ + "#id:"; }
+
+  Polygon_2d chosen() {
+    const auto [numbers, what] = choice();
+    if (!what.empty()) return one_of(numbers, what);
+    if (numbers.size() > 1)
+      refuse(std::to_string(numbers.size()) +
+                 " outlines are filled, and an outline is one of them (read the file as a shape with holes and "
+                 "parts, as polyblend check does)" +
+                 choose_one(),
+             numbers);
+    return std::move(outlines_[numbers.front()].points);
+  }
+
+  // The chosen outlines as one shape: the rings that enclose an area, nested
+  // by exact containment, holes decided by their element's fill rule.
+  Shape_2d chosen_shape() {
+    const auto [numbers, what] = choice();
+    std::vector<std::size_t> rings;
+    for (std::size_t k : numbers)
+      if (outlines_[k].area > 0) rings.push_back(k);
+    if (rings.size() <= 1) return Shape_2d::of_polygon(what.empty() ? chosen() : one_of(numbers, what));
+    return nested_shape(rings);
+  }
+
+  Shape_2d nested_shape(const std::vector<std::size_t>& rings) {
+    const std::size_t count = rings.size();
+    // around[i][j]: ring j encloses ring i (its first vertex, exactly).
+    std::vector<std::vector<bool>> around(count, std::vector<bool>(count, false));
+    for (std::size_t i = 0; i < count; ++i)
+      for (std::size_t j = 0; j < count; ++j)
+        around[i][j] = i != j && internal::inside_ring(outlines_[rings[i]].points.front(), outlines_[rings[j]].points);
+    std::vector<bool> hole(count);
+    std::vector<std::size_t> part(count, Shape_2d::outer);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Outline& o = outlines_[rings[i]];
+      int winding = 0, depth = 0;  // outside ring i, from the rings of its element around it
+      std::size_t innermost = count;
+      for (std::size_t j = 0; j < count; ++j) {
+        if (!around[i][j]) continue;
+        const Outline& other = outlines_[rings[j]];
+        if (other.drawn_by != o.drawn_by)
+          refuse("outline #" + std::to_string(rings[i]) + " lies inside the fill of outline #" +
+                     std::to_string(rings[j]) +
+                     ", another element's: their fills overlap, and a shape is one region with holes and parts:",
+                 {rings[j], rings[i]});
+        winding += turn(other.points);
+        ++depth;
+        if (innermost == count || around[j][innermost]) innermost = j;
+      }
+      const int inside = winding + turn(o.points);
+      if (!o.even_odd && (winding != 0) == (inside != 0))
+        refuse("outline #" + std::to_string(rings[i]) + " lies inside outline #" + std::to_string(rings[innermost]) +
+                   " and turns the same way: under fill-rule nonzero the fill covers both its sides, so it bounds no "
+                   "hole (turn it the other way, or use fill-rule evenodd):",
+               {rings[innermost], rings[i]});
+      hole[i] = o.even_odd ? depth % 2 == 1 : inside == 0;
+      if (hole[i]) part[i] = innermost;
+    }
+    // Parts in document order, each followed by its holes.
+    Shape_2d shape;
+    std::vector<std::size_t> index(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (hole[i]) continue;
+      index[i] = shape.rings.size();
+      shape.rings.push_back(outlines_[rings[i]].points);
+      shape.part_of.push_back(Shape_2d::outer);
+      for (std::size_t h = 0; h < count; ++h)
+        if (hole[h] && part[h] == i) {
+          shape.rings.push_back(outlines_[rings[h]].points);
+          shape.part_of.push_back(index[i]);
+        }
+    }
+    return shape;
+  }
+
+  // +1 for a ring that turns counterclockwise, -1 for one that turns clockwise.
+  static int turn(const Polygon_2d& ring) { return polyblend::signed_area(ring) > 0 ? 1 : -1; }
 
   const std::string& text_;
   const std::string& source_;
@@ -641,6 +734,7 @@ class Document_reader {
   std::vector<std::size_t> newlines_;
   std::vector<Rule> rules_;
   std::vector<Outline> outlines_;
+  std::size_t elements_ = 0;
   std::size_t vertices_ = 0;
   std::string unread_;
   std::map<std::string, pugi::xml_node, std::less<>> ids_;
@@ -650,20 +744,45 @@ class Document_reader {
 
 }  // namespace
 
-Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_file_options& options) {
+namespace {
+
+void check_options(const Svg_file_options& options) {
   if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
     throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
                         "Svg_file_options::tolerance must be finite and >= 0");
   if (!options.id.empty() && options.outline)
     throw Invalid_input(Invalid_input::npos, Invalid_input::npos,
                         "Svg_file_options: choose an outline by id or by number, not both");
+}
+
+// The document of `in` read by `read`, one of Document_reader's readings.
+template <class Result>
+Result read_document(std::istream& in, const std::string& source, const Svg_file_options& options,
+                     Result (Document_reader::*read)()) {
+  check_options(options);
   const std::string text = internal::read_text(in, source);
-  return Document_reader(text, source, options).read();
+  Document_reader reader(text, source, options);
+  return (reader.*read)();
+}
+
+}  // namespace
+
+Polygon_2d read_svg_document(std::istream& in, const std::string& source, const Svg_file_options& options) {
+  return read_document(in, source, options, &Document_reader::read);
 }
 
 Polygon_2d read_svg_file(const std::string& path, const Svg_file_options& options) {
   std::ifstream in = internal::open_for_reading(path);
   return read_svg_document(in, path, options);
+}
+
+Shape_2d read_svg_shape_document(std::istream& in, const std::string& source, const Svg_file_options& options) {
+  return read_document(in, source, options, &Document_reader::read_shape);
+}
+
+Shape_2d read_svg_shape_file(const std::string& path, const Svg_file_options& options) {
+  std::ifstream in = internal::open_for_reading(path);
+  return read_svg_shape_document(in, path, options);
 }
 
 }  // namespace polyblend

@@ -409,7 +409,14 @@ TEST_F(Cli, BlendOfShapesWithHolesIsAShapeWithAHole) {
   };
   EXPECT_EQ(text("from-file.poly"), text("out.poly"));
   EXPECT_EQ(text("checked.poly"), text("out.poly"));
-  Outcome r = run("blend " + shapes + " --repair -o " + path("r.wkt"));
+  // An SVG compound path whose fill rule makes its second subpath a hole (y flipped on reading).
+  const std::string d = write("d.svg",
+                              "<svg xmlns=\"http://www.w3.org/2000/svg\"><path fill-rule=\"evenodd\" "
+                              "d=\"M0 0 H11 V-10 H0 Z M6 -7 L7 -8 L6 -8 Z\"/></svg>");
+  Outcome r = run("blend " + a + " " + d + " -o " + path("ad.wkt"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(run("check " + path("ad.wkt")).output, "valid (1 part, 1 hole)"));
+  r = run("blend " + shapes + " --repair -o " + path("r.wkt"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "--repair: the shapes have 2 rings")) << r.output;
   r = run("blend --hierarchy " + path("h.json") + " " + a + " " + a + " " + a + " -o " + path("r.wkt"));
@@ -497,7 +504,11 @@ TEST_F(Cli, ShapesAreReadByExtension) {
 
 TEST_F(Cli, AnSvgFragmentPicksOneOutline) {
   const std::string person = data + "/svg/material-style-person.svg";
-  const Outcome ambiguous = run("check " + person);
+  // As a shape, its two filled outlines are two parts; as one outline, it is ambiguous.
+  const Outcome shape = run("check " + person);
+  EXPECT_EQ(shape.code, 0) << shape.output;
+  EXPECT_TRUE(contains(shape.output, "valid (2 parts, 0 holes)")) << shape.output;
+  const Outcome ambiguous = run("distance " + person + " " + person);
   EXPECT_EQ(ambiguous.code, 2);
   EXPECT_TRUE(contains(ambiguous.output, person + ": 2 outlines are filled")) << ambiguous.output;
   EXPECT_TRUE(contains(ambiguous.output, "\n  #2 <path id=\"person\"> on line 1, subpath 2 of 2")) << ambiguous.output;

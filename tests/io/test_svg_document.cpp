@@ -1,6 +1,8 @@
 // SVG documents: which shapes count as drawn, transforms and shape elements
 // against the path data they stand for, choosing an outline by id or
 // number, and refusals that list what there is to choose from.
+#include "test_support.h"
+
 #include <polyblend/io/poly.h>
 #include <polyblend/io/shape_file.h>
 #include <polyblend/io/svg_document.h>
@@ -259,8 +261,8 @@ TEST(Svg_document, SeveralFilledOutlinesAreRefusedWithTheirNumbers) {
                        "<circle cx=\"50\" cy=\"50\" r=\"3\" fill=\"none\"/>\n"
                        "<rect x=\"20\" width=\"5\" height=\"5\"/>"));
   EXPECT_EQ(message,
-            "d.svg: 3 outlines are filled, and polyblend reads one outline per shape until it blends holes and "
-            "parts; choose one as d.svg#N or d.svg#id:\n"
+            "d.svg: 3 outlines are filled, and an outline is one of them (read the file as a shape with holes and "
+            "parts, as polyblend check does); choose one as d.svg#N or d.svg#id:\n"
             "  #0 <path id=\"ring\"> on line 2, subpath 1 of 2: 4 vertices, area 100\n"
             "  #1 <path id=\"ring\"> on line 2, subpath 2 of 2: 4 vertices, area 36\n"
             "  #3 <rect> on line 4: 4 vertices, area 25");
@@ -380,4 +382,57 @@ TEST(Svg_document, MalformedDocumentsNameTheLineAndTheReason) {
   Svg_file_options negative;
   negative.tolerance = -1;
   EXPECT_THROW(read(document("<path d=\"M0 0 H5 V5 Z\"/>"), negative), Invalid_input);
+}
+
+namespace {
+
+Shape_2d read_as_shape(const std::string& text, Svg_file_options options = unflipped()) {
+  std::istringstream in(text);
+  return read_svg_shape_document(in, "d.svg", options);
+}
+
+std::string shape_refusal(const std::string& text) {
+  return polyblend_test::file_refusal([&] { read_as_shape(text); });
+}
+
+}  // namespace
+
+// The fill rule decides which subpaths of a compound path are holes: under
+// evenodd every other nesting, under nonzero the subpaths inside which the
+// winding number is 0; separate elements are parts.
+TEST(Svg_shape, TheFillRuleDecidesTheHoles) {
+  const std::string square = "M0 0 H10 V10 H0 Z", inner = "M3 3 H7 V7 H3 Z", reversed = "M3 3 V7 H7 V3 Z";
+  for (const std::string& text :
+       {document("<path fill-rule=\"evenodd\" d=\"" + square + inner + "\"/>"),
+        document("<path d=\"" + square + reversed + "\"/>"),
+        document("<style>.o { fill-rule: evenodd }</style><g class=\"o\"><path d=\"" + square + inner + "\"/></g>")}) {
+    const Shape_2d shape = read_as_shape(text);
+    EXPECT_EQ(shape.part_of, (std::vector<std::size_t>{Shape_2d::outer, 0})) << text;
+    ASSERT_EQ(shape.rings.size(), 2u);
+    EXPECT_EQ(shape.rings[0].size(), 4u);
+    EXPECT_TRUE(check_valid(shape)) << text;
+  }
+  // A part inside a hole inside a part (evenodd): two parts and a hole, which
+  // check_valid then refuses as an island in a lake.
+  const Shape_2d island =
+      read_as_shape(document("<path fill-rule=\"evenodd\" d=\"" + square + inner + "M4 4 H6 V6 H4 Z\"/>"));
+  EXPECT_EQ(island.part_of, (std::vector<std::size_t>{Shape_2d::outer, 0, Shape_2d::outer}));
+  EXPECT_FALSE(check_valid(island));
+  const Shape_2d parts =
+      read_as_shape(document("<rect width=\"4\" height=\"4\"/><circle cx=\"10\" cy=\"2\" r=\"1\"/>"));
+  EXPECT_EQ(parts.part_of, (std::vector<std::size_t>{Shape_2d::outer, Shape_2d::outer}));
+  // One filled outline is a polygon, as read_svg_document reads it.
+  EXPECT_EQ(read_as_shape(document("<path d=\"" + square + "\"/>")).rings,
+            std::vector<Polygon_2d>{read(document("<path d=\"" + square + "\"/>"))});
+}
+
+TEST(Svg_shape, OverlappingFillsAreRefused) {
+  EXPECT_EQ(shape_refusal(document("<path d=\"M0 0 H10 V10 H0 Z M3 3 H7 V7 H3 Z\"/>")),
+            "d.svg: outline #1 lies inside outline #0 and turns the same way: under fill-rule nonzero the fill covers "
+            "both its sides, so it bounds no hole (turn it the other way, or use fill-rule evenodd):\n"
+            "  #0 <path> on line 2, subpath 1 of 2: 4 vertices, area 100\n"
+            "  #1 <path> on line 2, subpath 2 of 2: 4 vertices, area 16");
+  EXPECT_NE(shape_refusal(document("<rect width=\"10\" height=\"10\"/><circle cx=\"5\" cy=\"5\" r=\"2\"/>"))
+                .find("outline #1 lies inside the fill of outline #0, another element's: their fills overlap"),
+            std::string::npos);
 }

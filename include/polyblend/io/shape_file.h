@@ -33,7 +33,8 @@ Polygon_2d read_shape_file(const std::string& path);
 /// Reads a shape with any holes and parts (doc/input_formats.md): a .wkt
 /// POLYGON or MULTIPOLYGON (read_wkt_shape), a .poly file of rings or of one
 /// polygon (read_poly_shape), a .dat polygon with its holes
-/// (read_cgal_polygon), or the one outline of an .svg file. Whether
+/// (read_cgal_polygon), or the filled outlines of an .svg file
+/// (read_svg_shape_file; its fragment chooses as read_shape_file's). Whether
 /// it is valid is left to check_valid. Throws File_error naming the file.
 Shape_2d read_shape(const std::string& path);
 

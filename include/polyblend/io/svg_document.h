@@ -6,6 +6,7 @@
 
 #include <polyblend/base/Invalid_input.h>
 #include <polyblend/base/Point_2d.h>
+#include <polyblend/base/Shape_2d.h>
 
 #include <cstddef>
 #include <istream>
@@ -50,8 +51,8 @@ struct Svg_file_options {
 /// Without a choice in `options`, the document must fill exactly one outline
 /// that encloses an area: the invisible frames of icon sets, unfilled strokes
 /// and empty subpaths do not count. Several filled outlines (a compound path,
-/// a shape with holes, several shapes) are refused with a list of them and
-/// their numbers, and so is a document that draws `<text>`, `<image>` or
+/// a shape with holes, several shapes; read_svg_shape_document reads them)
+/// are refused with a list of them and their numbers, and so is a document that draws `<text>`, `<image>` or
 /// `<foreignObject>`, whose outlines polyblend does not read.
 ///
 /// Throws File_error naming `source` (and the line of the element, as
@@ -65,6 +66,25 @@ Polygon_2d read_svg_document(std::istream& in, const std::string& source, const 
 
 /// read_svg_document on the file `path`.
 Polygon_2d read_svg_file(const std::string& path, const Svg_file_options& options = {});
+
+/// The shape with holes and parts that a document fills: the outlines that
+/// read_svg_document would choose from (the filled ones, or those of the
+/// element `options.id` names, or the one `options.outline` numbers), each
+/// enclosing an area, as rings. Which rings are holes is decided by the
+/// fill rule of their element (`fill-rule`, inherited, nonzero by default):
+/// under evenodd a ring inside an odd number of its element's rings is a
+/// hole; under nonzero a ring is a hole where the winding number inside it
+/// is 0, and a ring inside another of its element's that turns the same
+/// way, so that the fill covers both its sides, is refused. Containment is
+/// decided exactly, from a ring's first vertex; a hole belongs to the
+/// innermost part around it. Outlines of different elements must not lie
+/// inside one another (their fills would overlap). Whether the rings are
+/// disjoint is left to check_valid. Throws File_error as read_svg_document
+/// does, and for the refusals above, listing the outlines concerned.
+Shape_2d read_svg_shape_document(std::istream& in, const std::string& source, const Svg_file_options& options = {});
+
+/// read_svg_shape_document on the file `path`.
+Shape_2d read_svg_shape_file(const std::string& path, const Svg_file_options& options = {});
 
 }  // namespace polyblend
 
