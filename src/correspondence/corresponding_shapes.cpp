@@ -108,11 +108,16 @@ std::vector<std::vector<std::size_t>> matched_rings(const std::vector<Shape_2d>&
   for (std::size_t s = 1; s < shapes.size(); ++s) {
     const Shape_2d& shape = shapes[s];
     const Shape_frame frame(shape);
-    const auto pair_up = [&](std::size_t our_part, std::size_t their_part, const std::string& what) {
+    // `kind` is "part" or "hole", `where` says where the holes are.
+    const auto pair_up = [&](std::size_t our_part, std::size_t their_part, const std::string& kind,
+                             const std::string& where) {
       const std::vector<std::size_t> ours = rings_in(first, our_part), theirs = rings_in(shape, their_part);
+      const auto counted = [&](std::size_t count) {
+        return std::to_string(count) + " " + kind + (count == 1 ? "" : "s");
+      };
       if (ours.size() != theirs.size())
         throw Invalid_input(s, npos,
-                            "has " + std::to_string(theirs.size()) + " " + what + " where the first shape has " +
+                            "has " + counted(theirs.size()) + where + " where the first shape has " +
                                 std::to_string(ours.size()) + "; corresponding shapes have the same rings");
       std::vector<Point_2d> our_places, their_places;
       for (std::size_t j : ours) our_places.push_back(first_frame.place(first.rings[j]));
@@ -120,9 +125,9 @@ std::vector<std::vector<std::size_t>> matched_rings(const std::vector<Shape_2d>&
       const std::vector<std::size_t> matched = match(our_places, their_places, theirs);
       for (std::size_t k = 0; k < ours.size(); ++k) out[s][ours[k]] = matched[k];
     };
-    pair_up(npos, npos, "parts");
+    pair_up(npos, npos, "part", "");
     for (std::size_t j : rings_in(first, npos))
-      pair_up(j, out[s][j], "holes in the part that matches part " + std::to_string(j) + " of the first shape");
+      pair_up(j, out[s][j], "hole", " in the part that matches ring " + std::to_string(j) + " of the first shape");
   }
   return out;
 }

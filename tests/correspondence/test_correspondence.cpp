@@ -410,6 +410,10 @@ TEST(Corresponding_shapes, RefusesRingsThatDoNotPairUp) {
   };
   EXPECT_EQ(refusal({one, two}, 60),
             "shape 1: has 2 parts where the first shape has 1; corresponding shapes have the same rings");
+  const Shape_2d solid = Shape_2d::of_polygon(ellipse({0, 0}, 10, 6, 40, false));
+  EXPECT_EQ(refusal({one, solid}, 60),
+            "shape 1: has 0 holes in the part that matches ring 0 of the first shape where the first shape has 1; "
+            "corresponding shapes have the same rings");
   EXPECT_NE(refusal({one, one}, 5).find("too few for 2 rings"), std::string::npos);
   Correspondence_options anchored;
   anchored.anchors = {{0}, {0}};
