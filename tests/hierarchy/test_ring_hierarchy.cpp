@@ -479,8 +479,10 @@ TEST(Ring_blend, WeightGroupsReachEveryRing) {
     const Hierarchy_topology& t = h.topology();
     const Hierarchy_rings& rings = t.rings();
     std::vector<Vertex_group> groups;
-    for (std::size_t j = 0; j < rings.count(); ++j)
-      groups.push_back({{{rings.first_vertex(j), rings.first_vertex(j) + rings.sizes[j] - 1}}, false});
+    for (std::size_t j = 0; j < rings.count(); ++j) {
+      const auto first = static_cast<Vertex_id>(rings.first_vertex(j));
+      groups.push_back({{{first, static_cast<Vertex_id>(first + rings.sizes[j] - 1)}}, false});
+    }
     const Weight_field field(t, groups, 4.0);
     const auto ring_of = [&](Vertex_id v) {
       std::size_t j = 0;
