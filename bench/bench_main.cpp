@@ -137,13 +137,13 @@ void construct_rings(benchmark::State& state, const std::vector<Shape_2d>& shape
 
 // Glyphs with holes and parts in four fonts (tests/data/glyph-rings),
 // corresponded to 200 vertices: the construction (d_max included) and a
-// frame, against the linear blend in the same run. The sets whose
-// construction reaches its cap (doc/hierarchy.md, Rings) are left out.
+// frame, against the linear blend in the same run. B, whose construction
+// stays blocked (doc/hierarchy.md, Rings), is left out.
 void register_ring_benchmarks() {
   static std::vector<std::unique_ptr<std::vector<Shape_2d>>> inputs;
   static std::vector<std::unique_ptr<Numeric_hierarchy>> hierarchies;
   const std::string dir = POLYBLEND_BENCH_DATA_DIR "/glyph-rings/glyph-";
-  for (const std::string letter : {"O", "A", "D", "P", "4", "small-e", "small-i"}) {
+  for (const std::string letter : {"O", "A", "D", "P", "8", "4", "small-e", "small-i"}) {
     std::vector<Shape_2d> read;
     for (const std::string font : {"dejavusans", "dejavuserif", "liberationsans", "liberationserif"})
       read.push_back(read_shape(dir + font + "-" + letter + ".poly"));

@@ -353,7 +353,7 @@ double diagonal(const Polygon_2d& points) {
 // and the other parts keep their places relative to the first part.
 TEST(Ring_blend, SimilarCopiesBlendIntoTheSimilarShapeInBetween) {
   CGAL::Random random(71);
-  for (int round = 0; round < 6; ++round) {
+  for (int round = 0; round < 16; ++round) {
     const std::vector<Shape_2d> one = random_shapes(random, 1, 1 + round % 2, 1 + round % 3);
     const Shape_2d copy = moved(one[0], 0.2 + 0.3 * round, 1.0 + 0.25 * round, {40.0 * round, -25.0});
     std::optional<Hierarchy> h;
@@ -438,7 +438,7 @@ TEST(Ring_blend, RepairAndRelaxationOfRingsAreRefused) {
 // corresponded ring by ring to 200 vertices: a set's hierarchy either
 // builds, verifies and blends into valid shapes with the glyph's rings at
 // every weight tried, or ends in a Construction_error naming the rings left
-// (doc/hierarchy.md, Rings: a part with two holes can stay blocked).
+// (doc/hierarchy.md, Rings: a part with two holes can stay blocked, as B's).
 TEST(Ring_glyphs, GlyphSetsBuildVerifyAndBlendIntoValidShapes) {
   const std::vector<std::string> fonts = {"dejavusans", "dejavuserif", "liberationsans", "liberationserif"};
   std::size_t built = 0;
@@ -465,7 +465,7 @@ TEST(Ring_glyphs, GlyphSetsBuildVerifyAndBlendIntoValidShapes) {
       EXPECT_EQ(out.hole_count(), read[0].hole_count()) << letter;
     }
   }
-  EXPECT_GE(built, 7u);
+  EXPECT_GE(built, 8u);
 }
 
 // Groups of vertices spread over every ring: one group per ring's input

@@ -41,6 +41,7 @@ class Hierarchy_builder {
         state_(std::move(shapes), rings.sizes, traits),
         options_(options),
         rings_(rings),
+        hole_cuts_(rings.count(), 0),
         area_(n_, 0.0),
         folded_angle_sum_(n_, 0.0),
         threshold_(n_, 0.0) {
@@ -415,6 +416,11 @@ class Hierarchy_builder {
     return ok;
   }
 
+  // A hole is cut this many times at most: each cut halves two of its
+  // edges, and a hole shrunk further toward a point that stays in its part's
+  // way would only become a sliver whose blend rounding decides.
+  static constexpr int max_hole_cuts = 8;
+
   // A corner of a hole down to its root triangle that blocks removals, the
   // one that blocks the most (ties: the smallest id), or no_vertex. Cutting
   // it shrinks the hole inside itself, which no other vertex can block, and
@@ -424,7 +430,9 @@ class Hierarchy_builder {
     std::size_t most = 0;
     for (Vertex_id v : state_.ring().sequence()) {
       const std::size_t j = state_.ring().ring_of(v);
-      if (!ring_done(v) || !rings_.is_hole(j) || state_.ring().ring_size(rings_.part_of[j]) <= 3) continue;
+      if (!ring_done(v) || !rings_.is_hole(j) || state_.ring().ring_size(rings_.part_of[j]) <= 3 ||
+          hole_cuts_[j] >= max_hole_cuts)
+        continue;
       std::size_t blocked = 0;
       for (Vertex_id x : blocked_by_[v]) blocked += state_.ring().contains(x) ? 1 : 0;
       if (blocked > most) {
@@ -440,6 +448,7 @@ class Hierarchy_builder {
   // vector, then the smallest id). Then removes that vertex.
   void cut_corner() {
     if (const Vertex_id h = blocking_hole_corner(); h != no_vertex && corner_can_be_cut(h, 1)) {
+      ++hole_cuts_[state_.ring().ring_of(h)];
       cut_corner_at(h, 1);
       return;
     }
@@ -481,6 +490,7 @@ class Hierarchy_builder {
   Exact_state<Traits> state_;
   Compatible_hierarchy_options options_;
   Hierarchy_rings rings_;
+  std::vector<int> hole_cuts_;                           // per ring, the cuts of blocking_hole_corner
   std::vector<CGAL::Orientation> interior_orientation_;  // of ring j in shape s at [j * n + s]
   std::vector<double> angles_;                           // interior angle of vertex v in shape s at [v * n + s]
   std::vector<std::uint32_t> version_;
