@@ -505,11 +505,14 @@ std::string answer_request_bytes(Spec_morph& session, int port, const std::strin
   for (unsigned served = 0; served < requests_per_connection && buffer.size() > 0; ++served) {
     auto parser = View_answers::make_parser();
     parser->eager(true);
+    // need_more means what is left waits for more bytes: put is not called
+    // on it again, as a connection's read would not call it before more
+    // arrive (Beast's chunk parser asserts as much).
     beast::error_code ec;
     while (!ec && !parser->is_done() && buffer.size() > 0) {
       const std::size_t used = parser->put(buffer.data(), ec);
       buffer.consume(used);
-      if (ec == http::error::need_more && used > 0) ec = {};
+      if (!ec && used == 0) break;
     }
     if (ec == http::error::need_more || (!ec && !parser->is_done())) break;
     Response res = ec ? error_answer(refusal_status(ec), "the request is malformed or too large: " + ec.message())
