@@ -29,10 +29,8 @@ struct Blend_command {
     if (has_rings(shapes))
       return make_numeric_hierarchy(
           build<Epick_hierarchy_traits>(inputs, shapes_to_blend(inputs, shapes), construction));
-    std::vector<Polygon_2d> outlines;
-    for (const Shape_2d& shape : shapes) outlines.push_back(shape.rings.front());
     return make_numeric_hierarchy(
-        build<Epick_hierarchy_traits>(inputs, shapes_to_blend(inputs, std::move(outlines)), construction));
+        build<Epick_hierarchy_traits>(inputs, shapes_to_blend(inputs, outlines_of(shapes)), construction));
   }
 
   // The numeric hierarchy from the file (checked exactly first) or built.
@@ -100,9 +98,7 @@ struct Blend_command {
       write_shape(output, shape_of(rings, blended), originals);
       return success;
     }
-    std::vector<Polygon_2d> outlines;
-    for (const Shape_2d& original : originals) outlines.push_back(original.rings.front());
-    write_polygon(output, blended, outlines);
+    write_polygon(output, blended, outlines_of(originals));
     return report_repair(blender.repair_report(), "the blend") ? success : failure;
   }
 };

@@ -25,9 +25,7 @@ struct Hierarchy_command {
   template <class Traits>
   Compatible_hierarchy_2<Traits> built(const std::vector<Shape_2d>& shapes) const {
     if (has_rings(shapes)) return build<Traits>(inputs, shapes, construction);
-    std::vector<Polygon_2d> outlines;
-    for (const Shape_2d& shape : shapes) outlines.push_back(shape.rings.front());
-    return build<Traits>(inputs, outlines, construction);
+    return build<Traits>(inputs, outlines_of(shapes), construction);
   }
 
   template <class Traits>
@@ -59,7 +57,8 @@ void add_hierarchy(CLI::App& app, int& exit_code) {
   sub->add_option(
          "shapes", cmd->inputs,
          "Input shapes (.poly, .wkt, .svg, .dat; icon.svg#id or icon.svg#N picks one outline), all with the same "
-         "vertex count; shapes with holes or parts (.wkt, .poly rings, .dat) need the same rings and nesting")
+         "vertex count; shapes with holes or parts (.wkt, .poly rings, .dat, .svg compound paths) need the same rings "
+         "and nesting")
       ->required()
       ->check(existing_shape_file);
   sub->add_option("-o,--output", cmd->output, "Hierarchy JSON to write")->required();

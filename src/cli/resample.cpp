@@ -100,8 +100,7 @@ struct Resample_command {
     refuse_overwriting(files, inputs);
     const std::vector<Shape_2d> read = read_shapes(inputs);
     if (has_rings(read)) return run_rings(read, options, outputs);
-    std::vector<Polygon_2d> outlines;
-    for (const Shape_2d& shape : read) outlines.push_back(shape.rings.front());
+    const std::vector<Polygon_2d> outlines = outlines_of(read);
     const std::vector<Polygon_2d> shapes =
         naming_files(inputs, [&] { return corresponding_outlines(outlines, n, options); });
     create_directories(directory);

@@ -123,6 +123,12 @@ bool has_rings(const std::vector<Shape_2d>& shapes) {
   return std::any_of(shapes.begin(), shapes.end(), [](const Shape_2d& s) { return s.rings.size() > 1; });
 }
 
+std::vector<Polygon_2d> outlines_of(const std::vector<Shape_2d>& shapes) {
+  std::vector<Polygon_2d> outlines;
+  for (const Shape_2d& shape : shapes) outlines.push_back(shape.rings.front());
+  return outlines;
+}
+
 std::string ring_mismatch(const std::vector<std::string>& paths, const std::vector<Shape_2d>& shapes, std::size_t s) {
   const Shape_2d &first = shapes[0], &shape = shapes[s];
   const std::string prefix = paths[s] + ": ";

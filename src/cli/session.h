@@ -76,6 +76,8 @@ Compatible_hierarchy_2<Traits> build(const std::vector<std::string>& paths, cons
 /// Whether a shape of `shapes` has holes or several parts: then all take
 /// the path of shapes with rings, else that of polygons.
 bool has_rings(const std::vector<Shape_2d>& shapes);
+/// The one ring of each of `shapes`, which has_rings found to be polygons.
+std::vector<Polygon_2d> outlines_of(const std::vector<Shape_2d>& shapes);
 
 /// Why shape s of `shapes` (from `paths`) cannot correspond to shape 0: its
 /// rings, their nesting or their vertex counts differ; empty if it can.
